@@ -1,0 +1,10 @@
+//! ShoradLaunch: the first launch stage of a short-range air-defence missile from a stand,
+//! as an FMI 2.0 FMU.
+//!
+//! - [`model`]: the physics (MODEL.md), knowing nothing of FMI;
+//! - [`solver`]: an embedded Dormand-Prince 5(4) with dense output and event location;
+//! - [`simulation`]: the launch run by the solver: phases, events, outputs;
+
+pub mod model;
+pub mod simulation;
+pub mod solver;

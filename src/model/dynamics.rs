@@ -1,0 +1,251 @@
+//! Mass matrix and generalized forces, assembled from the bodies' Jacobians
+//! (d'Alembert/Lagrange: M = Σ m JᵀJ + I aᵀa, f = Σ Jᵀ(F − m J̇q̇) − Σ ∇λᵀ S).
+
+use nalgebra::{Matrix4, Vector2, Vector4};
+
+use super::kinematics::{unit_row, Body, PointKin, Row, PHI_P, PHI_V, X_R, Y_P};
+use super::schedule::MotorState;
+use super::{Inputs, Model, Phase, State};
+
+/// A linear spring-damper whose deflection is λ = λ0 + ∇λ·q − offset (MODEL.md §3).
+#[derive(Clone, Copy, Debug)]
+pub struct SpringDamper {
+    pub k: f64,
+    pub c: f64,
+    pub grad: Row,
+    pub lambda0: f64,
+    pub offset: f64,
+    pub offset_rate: f64,
+}
+
+impl SpringDamper {
+    pub fn deflection(&self, q: &Vector4<f64>) -> f64 {
+        self.lambda0 + self.grad.dot(&q.transpose()) - self.offset
+    }
+    pub fn rate(&self, qd: &Vector4<f64>) -> f64 {
+        self.grad.dot(&qd.transpose()) - self.offset_rate
+    }
+    /// S = kλ + cλ̇, the force (or moment) the element carries; positive in tension.
+    pub fn force(&self, q: &Vector4<f64>, qd: &Vector4<f64>) -> f64 {
+        self.k * self.deflection(q) + self.c * self.rate(qd)
+    }
+}
+
+/// Everything the equations need at one instant: bodies, elements, thrust.
+#[derive(Clone, Copy, Debug)]
+pub struct Configuration {
+    /// Stand, sight, missile (the missile has zero mass once it has left the tube).
+    pub bodies: [Body; 3],
+    /// Front leg, rear leg, hinge torsion.
+    pub elements: [SpringDamper; 3],
+    pub motor: MotorState,
+    /// Unit vector along the tube axis.
+    pub axis: Vector2<f64>,
+    /// The material point of the tube that coincides with the missile's centre of mass.
+    pub tube_point: PointKin,
+}
+
+/// M q̈ = f, before any coordinate is frozen.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Equations {
+    pub mass: Matrix4<f64>,
+    pub force: Vector4<f64>,
+}
+
+impl Equations {
+    /// Solves with coordinate `frozen` held (its acceleration is zero). None if M is not
+    /// positive definite (which a valid parameter set never gives).
+    pub fn solve(&self, frozen: Option<usize>) -> Option<Vector4<f64>> {
+        let mut m = self.mass;
+        let mut f = self.force;
+        if let Some(i) = frozen {
+            m.row_mut(i).fill(0.0);
+            m.column_mut(i).fill(0.0);
+            m[(i, i)] = 1.0;
+            f[i] = 0.0;
+        }
+        m.cholesky().map(|c| c.solve(&f))
+    }
+}
+
+/// Generalized accelerations and the stop reaction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Accelerations {
+    pub qdd: Vector4<f64>,
+    /// Reaction of the rear stop on the missile along +axis (held phase only, else 0).
+    pub stop_reaction: f64,
+}
+
+pub fn split(x: &State) -> (Vector4<f64>, Vector4<f64>) {
+    (x.fixed_rows::<4>(0).into(), x.fixed_rows::<4>(4).into())
+}
+
+impl Model {
+    /// Bodies, spring-dampers and thrust at time `t` in state `x`.
+    pub fn configuration(&self, t: f64, x: &State, phase: Phase, inp: &Inputs) -> Configuration {
+        let p = &self.params;
+        let (q, qd) = split(x);
+        let zero = Row::zeros();
+        let stand = PointKin::linear(Vector2::zeros(), Vector2::new(0.0, 1.0) * unit_row(Y_P), &q);
+        // S_v: h_v along the stand's up axis, angle φ_p + π/2.
+        let hinge = stand.along(
+            q[PHI_P] + std::f64::consts::FRAC_PI_2,
+            &unit_row(PHI_P),
+            p.sight_h,
+            &zero,
+            &qd,
+        );
+        let psi = p.elevation + q[PHI_V];
+        let missile = hinge.along(psi, &unit_row(PHI_V), q[X_R], &unit_row(X_R), &qd);
+        let tube_point = hinge.along(psi, &unit_row(PHI_V), q[X_R], &zero, &qd);
+        let motor = if phase.carries_missile() {
+            self.schedule.at(t)
+        } else {
+            MotorState {
+                thrust: 0.0,
+                mass: 0.0,
+                inertia: 0.0,
+            }
+        };
+        let leg = |k, c, grad: Row, lambda0, offset, offset_rate| SpringDamper {
+            k,
+            c,
+            grad,
+            lambda0,
+            offset,
+            offset_rate,
+        };
+        Configuration {
+            bodies: [
+                Body {
+                    mass: p.stand_m,
+                    inertia: p.stand_j,
+                    com: stand,
+                    ang: unit_row(PHI_P),
+                },
+                Body {
+                    mass: p.sight_m,
+                    inertia: p.sight_j,
+                    com: hinge,
+                    ang: unit_row(PHI_V),
+                },
+                Body {
+                    mass: motor.mass,
+                    inertia: motor.inertia,
+                    com: missile,
+                    ang: unit_row(PHI_V),
+                },
+            ],
+            elements: [
+                leg(
+                    p.legs_k1,
+                    p.legs_c1,
+                    unit_row(Y_P) + p.legs_l1 * unit_row(PHI_P),
+                    self.preload.lambda11,
+                    inp.y1,
+                    inp.v1,
+                ),
+                leg(
+                    p.legs_k2,
+                    p.legs_c2,
+                    unit_row(Y_P) - p.legs_l2 * unit_row(PHI_P),
+                    self.preload.lambda12,
+                    inp.y2,
+                    inp.v2,
+                ),
+                leg(
+                    p.sight_k,
+                    p.sight_c,
+                    unit_row(PHI_V) - unit_row(PHI_P),
+                    self.preload.lambda31,
+                    0.0,
+                    0.0,
+                ),
+            ],
+            motor,
+            axis: super::kinematics::direction(psi),
+            tube_point,
+        }
+    }
+
+    /// Assembles M and f from the configuration.
+    pub fn equations_of(&self, c: &Configuration, x: &State) -> Equations {
+        let (q, qd) = split(x);
+        let gravity = Vector2::new(0.0, -self.params.g);
+        let mut mass = Matrix4::zeros();
+        let mut force = Vector4::zeros();
+        for b in &c.bodies {
+            mass +=
+                b.mass * b.com.jac.transpose() * b.com.jac + b.inertia * b.ang.transpose() * b.ang;
+            force += b.com.jac.transpose() * (b.mass * (gravity - b.com.bias));
+        }
+        for e in &c.elements {
+            force -= e.grad.transpose() * e.force(&q, &qd);
+        }
+        // +P e on the missile at S_r, −ρ P e on the tube point coinciding with S_r.
+        let thrust = c.motor.thrust * c.axis;
+        let missile = &c.bodies[2].com;
+        force += missile.jac.transpose() * thrust
+            - c.tube_point.jac.transpose() * (self.params.recoil * thrust);
+        Equations { mass, force }
+    }
+
+    pub fn equations(&self, t: f64, x: &State, phase: Phase, inp: &Inputs) -> Equations {
+        self.equations_of(&self.configuration(t, x, phase, inp), x)
+    }
+
+    /// q̈ in the given phase, and the stop reaction R = M₄·q̈ − f₄ while held.
+    pub fn accelerations(
+        &self,
+        t: f64,
+        x: &State,
+        phase: Phase,
+        inp: &Inputs,
+    ) -> Option<Accelerations> {
+        let eq = self.equations(t, x, phase, inp);
+        let frozen = phase.frozen();
+        let qdd = eq.solve(frozen)?;
+        let stop_reaction = if phase == Phase::Held {
+            eq.mass.row(X_R).dot(&qdd.transpose()) - eq.force[X_R]
+        } else {
+            0.0
+        };
+        Some(Accelerations { qdd, stop_reaction })
+    }
+
+    /// dx/dt for the state x = [q, q̇]. NaN where M is singular, so a solver sees it.
+    pub fn derivative(&self, t: f64, x: &State, phase: Phase, inp: &Inputs) -> State {
+        let qdd = match self.accelerations(t, x, phase, inp) {
+            Some(a) => a.qdd,
+            None => Vector4::repeat(f64::NAN),
+        };
+        let mut dx = State::zeros();
+        dx.fixed_rows_mut::<4>(0).copy_from(&x.fixed_rows::<4>(4));
+        dx.fixed_rows_mut::<4>(4).copy_from(&qdd);
+        if let Some(i) = phase.frozen() {
+            dx[i] = 0.0;
+            dx[4 + i] = 0.0;
+        }
+        dx
+    }
+
+    /// Total mechanical energy T + V: springs from their unloaded state, gravity from the
+    /// static heights of the centres of mass (MODEL.md §4, §12).
+    pub fn energy(&self, t: f64, x: &State, phase: Phase, inp: &Inputs) -> f64 {
+        let c = self.configuration(t, x, phase, inp);
+        let (q, qd) = split(x);
+        let eq = self.equations_of(&c, x);
+        let kinetic = 0.5 * qd.dot(&(eq.mass * qd));
+        let gravity: f64 = c
+            .bodies
+            .iter()
+            .map(|b| b.mass * self.params.g * b.com.r.y)
+            .sum();
+        let elastic: f64 = c
+            .elements
+            .iter()
+            .map(|e| 0.5 * e.k * e.deflection(&q).powi(2))
+            .sum();
+        kinetic + gravity + elastic
+    }
+}

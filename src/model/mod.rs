@@ -1,0 +1,92 @@
+//! The physics of the stand / sight / missile launch (MODEL.md). Knows nothing of FMI.
+
+pub mod dynamics;
+pub mod kinematics;
+pub mod outputs;
+pub mod params;
+pub mod phase;
+pub mod schedule;
+
+pub use dynamics::{Accelerations, Equations};
+pub use outputs::{ExitValues, Outputs};
+pub use params::{ParamError, ParamSpec, Params, Range, PARAMS};
+pub use phase::{Phase, Transition};
+pub use schedule::{MotorState, Schedule};
+
+use nalgebra::SVector;
+
+/// State x = [y_p, φ_p, φ_v, x_r, ẏ_p, φ̇_p, φ̇_v, ẋ_r].
+pub const STATES: usize = 8;
+pub type State = SVector<f64, STATES>;
+
+/// Ground displacements and rates under the front (1) and rear (2) legs.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Inputs {
+    pub y1: f64,
+    pub y2: f64,
+    pub v1: f64,
+    pub v2: f64,
+}
+
+impl Inputs {
+    pub fn is_finite(&self) -> bool {
+        [self.y1, self.y2, self.v1, self.v2]
+            .iter()
+            .all(|v| v.is_finite())
+    }
+}
+
+/// Static pre-deflections of the springs, which make q = 0 the loaded equilibrium (MODEL.md §7).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Preload {
+    pub lambda11: f64,
+    pub lambda12: f64,
+    pub lambda31: f64,
+    /// Front and rear static leg loads F1, F2 [N].
+    pub leg_loads: [f64; 2],
+    /// Static reaction of the stop on the missile [N].
+    pub stop_reaction: f64,
+}
+
+impl Preload {
+    pub fn new(p: &Params) -> Self {
+        let w = (p.stand_m + p.sight_m + p.missile_m0) * p.g;
+        let moment = p.missile_m0 * p.g * p.missile_x0 * p.elevation.cos();
+        let span = p.legs_l1 + p.legs_l2;
+        let f1 = (w * p.legs_l2 + moment) / span;
+        let f2 = (w * p.legs_l1 - moment) / span;
+        Self {
+            lambda11: -f1 / p.legs_k1,
+            lambda12: -f2 / p.legs_k2,
+            lambda31: -moment / p.sight_k,
+            leg_loads: [f1, f2],
+            stop_reaction: p.missile_m0 * p.g * p.elevation.sin(),
+        }
+    }
+}
+
+/// A validated parameter set with what follows from it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Model {
+    pub params: Params,
+    pub schedule: Schedule,
+    pub preload: Preload,
+}
+
+impl Model {
+    pub fn new(params: Params) -> Result<Self, ParamError> {
+        params.validate()?;
+        Ok(Self {
+            params,
+            schedule: Schedule::new(&params),
+            preload: Preload::new(&params),
+        })
+    }
+
+    /// The loaded static equilibrium: q = 0, q̇ = 0, with the missile on its stop at x_r0.
+    pub fn initial_state(&self) -> State {
+        let mut x = State::zeros();
+        x[kinematics::X_R] = self.params.missile_x0;
+        x
+    }
+}

@@ -1,0 +1,120 @@
+//! The derived outputs of INTERFACE.md: accelerations, leg reactions, motor state, exit values.
+
+use super::dynamics::split;
+use super::kinematics::{PHI_P, PHI_V, X_R, Y_P};
+use super::{Inputs, Model, MotorState, Phase, State};
+
+/// Values frozen at the tube exit instant (taken just before the missile leaves).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ExitValues {
+    pub time: f64,
+    pub x: f64,
+    pub speed: f64,
+    pub accel: f64,
+    pub mass: f64,
+    pub inertia: f64,
+    pub thrust: f64,
+    pub sight_phi: f64,
+    pub sight_w: f64,
+}
+
+/// Every output at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Outputs {
+    pub stand_y: f64,
+    pub stand_v: f64,
+    pub stand_a: f64,
+    pub stand_phi: f64,
+    pub stand_w: f64,
+    pub stand_alpha: f64,
+    pub sight_phi: f64,
+    pub sight_w: f64,
+    pub sight_alpha: f64,
+    pub missile_x: f64,
+    pub missile_v: f64,
+    pub missile_a: f64,
+    pub missile_m: f64,
+    pub missile_j: f64,
+    pub thrust: f64,
+    pub leg_f1: f64,
+    pub leg_f2: f64,
+    pub phase: Phase,
+    /// Zero until the exit.
+    pub exit: ExitValues,
+}
+
+impl Default for Phase {
+    fn default() -> Self {
+        Phase::Held
+    }
+}
+
+impl Model {
+    /// The outputs at (t, x) in `phase`; `exit` holds the exit values once the missile has left.
+    pub fn outputs(
+        &self,
+        t: f64,
+        x: &State,
+        phase: Phase,
+        inp: &Inputs,
+        exit: Option<&ExitValues>,
+    ) -> Outputs {
+        let c = self.configuration(t, x, phase, inp);
+        let qdd = self
+            .equations_of(&c, x)
+            .solve(phase.frozen())
+            .unwrap_or_else(|| nalgebra::Vector4::repeat(f64::NAN));
+        let (q, qd) = split(x);
+        let leg = |i: usize| -c.elements[i].force(&q, &qd);
+        let exit = exit.copied().unwrap_or_default();
+        let (missile, motor) = if phase == Phase::Exited {
+            (
+                [exit.x, exit.speed, exit.accel],
+                MotorState {
+                    thrust: exit.thrust,
+                    mass: exit.mass,
+                    inertia: exit.inertia,
+                },
+            )
+        } else {
+            ([q[X_R], qd[X_R], qdd[X_R]], c.motor)
+        };
+        Outputs {
+            stand_y: q[Y_P],
+            stand_v: qd[Y_P],
+            stand_a: qdd[Y_P],
+            stand_phi: q[PHI_P],
+            stand_w: qd[PHI_P],
+            stand_alpha: qdd[PHI_P],
+            sight_phi: q[PHI_V],
+            sight_w: qd[PHI_V],
+            sight_alpha: qdd[PHI_V],
+            missile_x: missile[0],
+            missile_v: missile[1],
+            missile_a: missile[2],
+            missile_m: motor.mass,
+            missile_j: motor.inertia,
+            thrust: motor.thrust,
+            leg_f1: leg(0),
+            leg_f2: leg(1),
+            phase,
+            exit,
+        }
+    }
+
+    /// The exit values at the exit instant (t, x), evaluated in the in-tube phase.
+    pub fn exit_values(&self, t: f64, x: &State, inp: &Inputs) -> ExitValues {
+        let o = self.outputs(t, x, Phase::InTube, inp, None);
+        ExitValues {
+            time: t,
+            x: o.missile_x,
+            speed: o.missile_v,
+            accel: o.missile_a,
+            mass: o.missile_m,
+            inertia: o.missile_j,
+            thrust: o.thrust,
+            sight_phi: o.sight_phi,
+            sight_w: o.sight_w,
+        }
+    }
+}

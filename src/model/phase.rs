@@ -1,0 +1,122 @@
+//! The three phases of the launch (MODEL.md §6), their event functions and transitions.
+//!
+//! Every event function of a phase is positive while the phase goes on and its event fires
+//! when the function falls through zero.
+
+use super::kinematics::X_R;
+use super::{Inputs, Model, State};
+
+/// Where the missile is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Phase {
+    /// On its rear stop: x_r = x_r0, ẋ_r = 0 (3 DOF).
+    Held = 0,
+    /// Sliding along the tube (4 DOF).
+    InTube = 1,
+    /// Left the tube (3 DOF, no missile).
+    Exited = 2,
+}
+
+/// A change of phase.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Transition {
+    /// The stop reaction fell to zero: the missile starts to move.
+    Release,
+    /// The missile's centre of mass has travelled L_travel: it leaves the tube.
+    Exit,
+    /// The missile came back onto its stop (guard; no given parameter set reaches it).
+    Return,
+}
+
+/// Number of event functions per phase.
+pub const EVENTS: usize = 2;
+
+impl Phase {
+    /// The coordinate that is held fixed in this phase.
+    pub fn frozen(self) -> Option<usize> {
+        match self {
+            Phase::InTube => None,
+            Phase::Held | Phase::Exited => Some(X_R),
+        }
+    }
+
+    pub fn carries_missile(self) -> bool {
+        self != Phase::Exited
+    }
+
+    /// The transition that event function `index` of this phase triggers.
+    pub fn transition(self, index: usize) -> Option<Transition> {
+        match (self, index) {
+            (Phase::Held, 0) => Some(Transition::Release),
+            (Phase::InTube, 0) => Some(Transition::Exit),
+            (Phase::InTube, 1) => Some(Transition::Return),
+            _ => None,
+        }
+    }
+
+    pub fn from_index(i: i32) -> Option<Phase> {
+        match i {
+            0 => Some(Phase::Held),
+            1 => Some(Phase::InTube),
+            2 => Some(Phase::Exited),
+            _ => None,
+        }
+    }
+}
+
+impl Transition {
+    /// The phase after the transition.
+    pub fn target(self) -> Phase {
+        match self {
+            Transition::Release => Phase::InTube,
+            Transition::Exit => Phase::Exited,
+            Transition::Return => Phase::Held,
+        }
+    }
+}
+
+impl Model {
+    /// The phase's event functions (positive while the phase continues).
+    pub fn event_functions(&self, t: f64, x: &State, phase: Phase, inp: &Inputs) -> [f64; EVENTS] {
+        let p = &self.params;
+        match phase {
+            Phase::Held => {
+                let r = self
+                    .accelerations(t, x, phase, inp)
+                    .map_or(f64::NAN, |a| a.stop_reaction);
+                [r, 1.0]
+            }
+            Phase::InTube => {
+                let travelled = x[X_R] - p.missile_x0;
+                [p.missile_travel - travelled, travelled]
+            }
+            Phase::Exited => [1.0, 1.0],
+        }
+    }
+
+    /// A transition already due at (t, x), e.g. a thrust step that exceeds the stop reaction
+    /// at once: the first event function that is negative.
+    pub fn due_transition(
+        &self,
+        t: f64,
+        x: &State,
+        phase: Phase,
+        inp: &Inputs,
+    ) -> Option<Transition> {
+        let g = self.event_functions(t, x, phase, inp);
+        (0..EVENTS)
+            .find(|&i| g[i] < 0.0)
+            .and_then(|i| phase.transition(i))
+    }
+
+    /// The state right after a transition: positions and velocities are continuous, except
+    /// that a missile coming back onto its stop is put exactly on it at rest.
+    pub fn apply(&self, transition: Transition, x: &State) -> State {
+        let mut y = *x;
+        if transition == Transition::Return {
+            y[X_R] = self.params.missile_x0;
+            y[4 + X_R] = 0.0;
+        }
+        y
+    }
+}

@@ -1,0 +1,212 @@
+//! The launch as an initial-value problem: the model's phases integrated by the solver,
+//! with the thrust law's breakpoints as hard stops and the phase events located on the way.
+
+pub mod summary;
+
+use crate::model::phase::EVENTS;
+use crate::model::{
+    ExitValues, Inputs, Model, Outputs, ParamError, Params, Phase, State, Transition, STATES,
+};
+use crate::solver::{
+    Direction, Dopri5, EventFunctions, OdeSystem, Outcome, SolverError, Stats, Tolerances,
+};
+
+/// The model in one phase over one segment between thrust breakpoints, as the solver sees it.
+struct Segment<'a> {
+    model: &'a Model,
+    phase: Phase,
+    inputs: &'a Inputs,
+    /// A breakpoint that closes the segment: at it the left limit of the thrust law is used.
+    end: f64,
+}
+
+impl Segment<'_> {
+    fn time(&self, t: f64) -> f64 {
+        if t >= self.end {
+            self.end.next_down()
+        } else {
+            t
+        }
+    }
+}
+
+impl OdeSystem<STATES> for Segment<'_> {
+    fn rhs(&self, t: f64, y: &State) -> State {
+        self.model
+            .derivative(self.time(t), y, self.phase, self.inputs)
+    }
+}
+
+impl EventFunctions<STATES, EVENTS> for Segment<'_> {
+    fn events(&self, t: f64, y: &State) -> [f64; EVENTS] {
+        self.model
+            .event_functions(self.time(t), y, self.phase, self.inputs)
+    }
+    fn directions(&self) -> [Direction; EVENTS] {
+        [Direction::Falling; EVENTS]
+    }
+}
+
+/// A launch in progress: the model, the integrator, the phase, and what happened so far.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Simulator {
+    model: Model,
+    solver: Dopri5<STATES>,
+    phase: Phase,
+    inputs: Inputs,
+    t: f64,
+    x: State,
+    release_time: Option<f64>,
+    exit: Option<ExitValues>,
+    needs_restart: bool,
+}
+
+impl Simulator {
+    /// Starts at `t0` in the loaded static equilibrium, missile held, relative tolerance `rtol`.
+    pub fn new(params: Params, rtol: f64, t0: f64) -> Result<Self, ParamError> {
+        let model = Model::new(params)?;
+        let x = model.initial_state();
+        Ok(Self {
+            model,
+            solver: Dopri5::new(Tolerances::relative(rtol), t0, x),
+            phase: Phase::Held,
+            inputs: Inputs::default(),
+            t: t0,
+            x,
+            release_time: None,
+            exit: None,
+            needs_restart: true,
+        })
+    }
+
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+    pub fn time(&self) -> f64 {
+        self.t
+    }
+    pub fn state(&self) -> &State {
+        &self.x
+    }
+    pub fn phase(&self) -> Phase {
+        self.phase
+    }
+    pub fn inputs(&self) -> &Inputs {
+        &self.inputs
+    }
+    pub fn release_time(&self) -> Option<f64> {
+        self.release_time
+    }
+    pub fn exit(&self) -> Option<&ExitValues> {
+        self.exit.as_ref()
+    }
+    pub fn stats(&self) -> Stats {
+        self.solver.stats()
+    }
+
+    /// Changes the ground inputs; the integrator restarts from the current point.
+    pub fn set_inputs(&mut self, inputs: Inputs) {
+        if inputs != self.inputs {
+            self.inputs = inputs;
+            self.needs_restart = true;
+        }
+    }
+
+    /// Starts in a given phase and state (for tests and studies of the equations).
+    pub fn set_state(&mut self, phase: Phase, x: State) {
+        self.phase = phase;
+        self.x = x;
+        self.needs_restart = true;
+    }
+
+    /// The outputs at the current time.
+    pub fn outputs(&self) -> Outputs {
+        self.model.outputs(
+            self.t,
+            &self.x,
+            self.phase,
+            &self.inputs,
+            self.exit.as_ref(),
+        )
+    }
+
+    fn next_breakpoint(&self) -> f64 {
+        self.model
+            .schedule
+            .breakpoints()
+            .into_iter()
+            .filter(|&b| b > self.t)
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    fn apply(&mut self, tr: Transition) {
+        match tr {
+            Transition::Release => self.release_time = Some(self.t),
+            Transition::Exit => {
+                self.exit = Some(self.model.exit_values(self.t, &self.x, &self.inputs))
+            }
+            Transition::Return => {}
+        }
+        self.x = self.model.apply(tr, &self.x);
+        self.phase = tr.target();
+    }
+
+    /// Integrates to exactly `t_end`, through any breakpoints and phase changes on the way.
+    pub fn advance_to(&mut self, t_end: f64) -> Result<(), SolverError> {
+        if !(t_end.is_finite() && t_end >= self.t) {
+            return Err(SolverError::BadTarget {
+                t: self.t,
+                target: t_end,
+            });
+        }
+        loop {
+            let end = self.next_breakpoint();
+            if self.needs_restart {
+                // Transitions already due here (at most one per phase change).
+                for _ in 0..3 {
+                    match self
+                        .model
+                        .due_transition(self.t, &self.x, self.phase, &self.inputs)
+                    {
+                        Some(tr) => self.apply(tr),
+                        None => break,
+                    }
+                }
+                let seg = Segment {
+                    model: &self.model,
+                    phase: self.phase,
+                    inputs: &self.inputs,
+                    end,
+                };
+                self.solver.restart(&seg, self.t, self.x);
+                self.needs_restart = false;
+            }
+            if self.t >= t_end {
+                return Ok(());
+            }
+            let stop = end.min(t_end);
+            let seg = Segment {
+                model: &self.model,
+                phase: self.phase,
+                inputs: &self.inputs,
+                end,
+            };
+            let outcome = self.solver.integrate(&seg, stop)?;
+            self.t = self.solver.t();
+            self.x = *self.solver.y();
+            match outcome {
+                Outcome::Reached => {
+                    if stop == end {
+                        self.needs_restart = true;
+                    }
+                }
+                Outcome::Event { index, .. } => {
+                    if let Some(tr) = self.phase.transition(index) {
+                        self.apply(tr);
+                    }
+                    self.needs_restart = true;
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,279 @@
+//! Dormand-Prince 5(4) with FSAL, PI step-size control and Shampine's 4th-order dense output
+//! (Hairer, Nørsett, Wanner, Solving ODEs I, II.4-5). No heap allocation.
+
+use nalgebra::SVector;
+
+use super::{OdeSystem, SolverError, Stats, Tolerances};
+
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
+// PI controller (Hairer's DOPRI5 defaults).
+const SAFETY: f64 = 0.9;
+const FAC_MIN: f64 = 0.2;
+const FAC_MAX: f64 = 10.0;
+const BETA: f64 = 0.04;
+const EXPO: f64 = 0.2 - BETA * 0.75;
+
+/// The integrator's whole state, plain data: copying it copies the integration.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Dopri5<const N: usize> {
+    tol: Tolerances,
+    t: f64,
+    y: SVector<f64, N>,
+    /// y'(t), reused as the first stage of the next step (FSAL).
+    f: SVector<f64, N>,
+    /// Proposed size of the next step.
+    h: f64,
+    /// Start and length of the last accepted step, and its interpolation coefficients.
+    t_prev: f64,
+    h_prev: f64,
+    dense: [SVector<f64, N>; 5],
+    err_old: f64,
+    stats: Stats,
+}
+
+impl<const N: usize> Dopri5<N> {
+    /// An integrator at (t, y); `restart` must be called before stepping.
+    pub fn new(tol: Tolerances, t: f64, y: SVector<f64, N>) -> Self {
+        Self {
+            tol,
+            t,
+            y,
+            f: SVector::zeros(),
+            h: 0.0,
+            t_prev: t,
+            h_prev: 0.0,
+            dense: [
+                y,
+                SVector::zeros(),
+                SVector::zeros(),
+                SVector::zeros(),
+                SVector::zeros(),
+            ],
+            err_old: 1e-4,
+            stats: Stats::default(),
+        }
+    }
+
+    pub fn t(&self) -> f64 {
+        self.t
+    }
+    pub fn y(&self) -> &SVector<f64, N> {
+        &self.y
+    }
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
+    pub fn tolerances(&self) -> Tolerances {
+        self.tol
+    }
+    /// The interval of the last accepted step (the range where `interpolate` is valid).
+    pub fn last_step(&self) -> (f64, f64) {
+        (self.t_prev, self.t_prev + self.h_prev)
+    }
+
+    /// Starts afresh at (t, y), e.g. after an event changed the equations: evaluates y'
+    /// and chooses the first step size (Hairer's starting-step heuristic).
+    pub fn restart<S: OdeSystem<N>>(&mut self, sys: &S, t: f64, y: SVector<f64, N>) {
+        self.t = t;
+        self.y = y;
+        self.f = sys.rhs(t, &y);
+        self.stats.rhs_evals += 1;
+        self.t_prev = t;
+        self.h_prev = 0.0;
+        self.dense = [
+            y,
+            SVector::zeros(),
+            SVector::zeros(),
+            SVector::zeros(),
+            SVector::zeros(),
+        ];
+        self.err_old = 1e-4;
+        self.h = self.initial_step(sys);
+    }
+
+    fn weight(&self, a: f64, b: f64) -> f64 {
+        self.tol.atol + self.tol.rtol * a.abs().max(b.abs())
+    }
+
+    fn initial_step<S: OdeSystem<N>>(&mut self, sys: &S) -> f64 {
+        let (mut d0, mut d1) = (0.0, 0.0);
+        for i in 0..N {
+            let w = self.weight(self.y[i], self.y[i]);
+            d0 += (self.y[i] / w).powi(2);
+            d1 += (self.f[i] / w).powi(2);
+        }
+        let (d0, d1) = ((d0 / N as f64).sqrt(), (d1 / N as f64).sqrt());
+        let h0 = if d0 < 1e-10 || d1 < 1e-10 {
+            1e-6
+        } else {
+            0.01 * d0 / d1
+        };
+        let y1 = self.y + h0 * self.f;
+        let f1 = sys.rhs(self.t + h0, &y1);
+        self.stats.rhs_evals += 1;
+        let mut d2 = 0.0;
+        for i in 0..N {
+            d2 += ((f1[i] - self.f[i]) / self.weight(self.y[i], self.y[i])).powi(2);
+        }
+        let d2 = (d2 / N as f64).sqrt() / h0;
+        let h1 = if d1.max(d2) <= 1e-15 {
+            (h0 * 1e-3).max(1e-6)
+        } else {
+            (0.01 / d1.max(d2)).powf(0.2)
+        };
+        let h = (100.0 * h0).min(h1);
+        if h.is_finite() && h > 0.0 {
+            h
+        } else {
+            1e-6
+        }
+    }
+
+    /// Takes one accepted step, never past `t_stop`; reaching it lands on it exactly.
+    pub fn step<S: OdeSystem<N>>(&mut self, sys: &S, t_stop: f64) -> Result<(), SolverError> {
+        if !(t_stop.is_finite() && t_stop >= self.t) {
+            return Err(SolverError::BadTarget {
+                t: self.t,
+                target: t_stop,
+            });
+        }
+        if !self.y.iter().chain(self.f.iter()).all(|v| v.is_finite()) {
+            return Err(SolverError::NonFinite { t: self.t });
+        }
+        if t_stop == self.t {
+            return Ok(());
+        }
+        let (t, y, k1) = (self.t, self.y, self.f);
+        let mut non_finite = false;
+        loop {
+            let remaining = t_stop - t;
+            let last = self.h >= remaining;
+            let h = if last { remaining } else { self.h };
+            if h <= 16.0 * f64::EPSILON * t.abs().max(1.0) && !last {
+                return Err(if non_finite {
+                    SolverError::NonFinite { t }
+                } else {
+                    SolverError::StepSizeUnderflow { t, h }
+                });
+            }
+            let k2 = sys.rhs(t + C2 * h, &(y + h * (A21 * k1)));
+            let k3 = sys.rhs(t + C3 * h, &(y + h * (A31 * k1 + A32 * k2)));
+            let k4 = sys.rhs(t + C4 * h, &(y + h * (A41 * k1 + A42 * k2 + A43 * k3)));
+            let k5 = sys.rhs(
+                t + C5 * h,
+                &(y + h * (A51 * k1 + A52 * k2 + A53 * k3 + A54 * k4)),
+            );
+            let y6 = y + h * (A61 * k1 + A62 * k2 + A63 * k3 + A64 * k4 + A65 * k5);
+            let k6 = sys.rhs(t + h, &y6);
+            let y_new = y + h * (A71 * k1 + A73 * k3 + A74 * k4 + A75 * k5 + A76 * k6);
+            let t_new = if last { t_stop } else { t + h };
+            let k7 = sys.rhs(t_new, &y_new);
+            self.stats.rhs_evals += 6;
+            let e = h * (E1 * k1 + E3 * k3 + E4 * k4 + E5 * k5 + E6 * k6 + E7 * k7);
+            let mut err = 0.0;
+            for i in 0..N {
+                err += (e[i] / self.weight(y[i], y_new[i])).powi(2);
+            }
+            let err = (err / N as f64).sqrt();
+            if !err.is_finite() || !y_new.iter().chain(k7.iter()).all(|v| v.is_finite()) {
+                non_finite = true;
+                self.stats.rejected += 1;
+                self.h = 0.1 * h;
+                continue;
+            }
+            if err <= 1.0 {
+                let fac = err.powf(EXPO) / self.err_old.powf(BETA) / SAFETY;
+                let fac = fac.clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
+                let h_next = h / fac;
+                self.err_old = err.max(1e-4);
+                let dy = y_new - y;
+                let bspl = h * k1 - dy;
+                self.dense = [
+                    y,
+                    dy,
+                    bspl,
+                    dy - h * k7 - bspl,
+                    h * (D1 * k1 + D3 * k3 + D4 * k4 + D5 * k5 + D6 * k6 + D7 * k7),
+                ];
+                self.t_prev = t;
+                self.h_prev = t_new - t;
+                self.t = t_new;
+                self.y = y_new;
+                self.f = k7;
+                // After a step shortened to land on t_stop, keep the longer proposal.
+                self.h = if last { h_next.max(self.h) } else { h_next };
+                self.stats.accepted += 1;
+                return Ok(());
+            }
+            let fac = (err.powf(EXPO) / SAFETY).min(1.0 / FAC_MIN);
+            self.h = h / fac;
+            self.stats.rejected += 1;
+        }
+    }
+
+    /// Takes one step of exactly `h` without error control (for convergence studies).
+    pub fn fixed_step<S: OdeSystem<N>>(&mut self, sys: &S, h: f64) -> Result<(), SolverError> {
+        self.h = h;
+        let saved = self.tol;
+        self.tol = Tolerances {
+            rtol: f64::INFINITY,
+            atol: f64::INFINITY,
+        };
+        let r = self.step(sys, self.t + h);
+        self.tol = saved;
+        r
+    }
+
+    /// The dense-output solution at `t` within the last accepted step.
+    pub fn interpolate(&self, t: f64) -> SVector<f64, N> {
+        if self.h_prev == 0.0 {
+            return self.dense[0];
+        }
+        let s = (t - self.t_prev) / self.h_prev;
+        let s1 = 1.0 - s;
+        let [r1, r2, r3, r4, r5] = &self.dense;
+        r1 + s * (r2 + s1 * (r3 + s * (r4 + s1 * r5)))
+    }
+
+    /// Moves the integrator to a point inside the last step (an event), to restart from.
+    pub fn truncate_at(&mut self, t: f64, y: SVector<f64, N>) {
+        self.t = t;
+        self.y = y;
+    }
+}

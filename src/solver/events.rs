@@ -1,0 +1,120 @@
+//! Integration to a stop time with event location on the dense output.
+
+use nalgebra::SVector;
+
+use super::{Dopri5, EventFunctions, OdeSystem, SolverError};
+
+/// The crossing direction an event reacts to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Direction {
+    /// From negative to zero or positive.
+    Rising,
+    /// From positive to zero or negative.
+    Falling,
+    Either,
+}
+
+impl Direction {
+    fn crossed(self, before: f64, after: f64) -> bool {
+        match self {
+            Direction::Rising => before < 0.0 && after >= 0.0,
+            Direction::Falling => before > 0.0 && after <= 0.0,
+            Direction::Either => (before < 0.0 && after >= 0.0) || (before > 0.0 && after <= 0.0),
+        }
+    }
+}
+
+/// How an integration ended.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Outcome {
+    /// The stop time was reached exactly.
+    Reached,
+    /// Event `index` occurred at `t`; the integrator stands there and must be restarted.
+    Event { index: usize, t: f64 },
+}
+
+/// Finds the root of g in [a, b], where g(a) and g(b) differ in sign, to within `tol`,
+/// by the Illinois variant of regula falsi. Returns the end of the final bracket on b's
+/// side, so that the sign of g there is the sign of g(b) (the event has happened).
+pub fn find_root(mut g: impl FnMut(f64) -> f64, a: f64, b: f64, ga: f64, gb: f64, tol: f64) -> f64 {
+    let (mut a, mut b, mut ga, mut gb) = (a, b, ga, gb);
+    let mut side = 0i8;
+    for _ in 0..200 {
+        if (b - a).abs() <= tol {
+            break;
+        }
+        let mut m = b - gb * (b - a) / (gb - ga);
+        if !(m > a.min(b) && m < a.max(b)) {
+            m = 0.5 * (a + b);
+        }
+        let gm = g(m);
+        if gm == 0.0 || (gm < 0.0) == (gb < 0.0) {
+            b = m;
+            gb = gm;
+            if side == 1 {
+                ga *= 0.5;
+            }
+            side = 1;
+            if gm == 0.0 {
+                break;
+            }
+        } else {
+            a = m;
+            ga = gm;
+            if side == -1 {
+                gb *= 0.5;
+            }
+            side = -1;
+        }
+    }
+    b
+}
+
+impl<const N: usize> Dopri5<N> {
+    /// Integrates to exactly `t_end`, or until the first event, located on the interpolant
+    /// to about 1e-13 s. Call `restart` before the first call and after every event.
+    pub fn integrate<S, const NE: usize>(
+        &mut self,
+        sys: &S,
+        t_end: f64,
+    ) -> Result<Outcome, SolverError>
+    where
+        S: OdeSystem<N> + EventFunctions<N, NE>,
+    {
+        if !(t_end.is_finite() && t_end >= self.t()) {
+            return Err(SolverError::BadTarget {
+                t: self.t(),
+                target: t_end,
+            });
+        }
+        let dirs = sys.directions();
+        let mut g_old = sys.events(self.t(), self.y());
+        while self.t() < t_end {
+            self.step(sys, t_end)?;
+            let g_new = sys.events(self.t(), self.y());
+            let (t0, t1) = self.last_step();
+            let mut first: Option<(usize, f64)> = None;
+            for i in 0..NE {
+                if dirs[i].crossed(g_old[i], g_new[i]) {
+                    let tol = 1e-13 + 4.0 * f64::EPSILON * t1.abs();
+                    let g = |t: f64| sys.events(t, &self.interpolate(t))[i];
+                    let tr = find_root(g, t0, t1, g_old[i], g_new[i], tol);
+                    if first.is_none_or(|(_, tf)| tr < tf) {
+                        first = Some((i, tr));
+                    }
+                }
+            }
+            if let Some((index, t)) = first {
+                let y: SVector<f64, N> = if t == t1 {
+                    *self.y()
+                } else {
+                    self.interpolate(t)
+                };
+                self.truncate_at(t, y);
+                return Ok(Outcome::Event { index, t });
+            }
+            g_old = g_new;
+        }
+        Ok(Outcome::Reached)
+    }
+}
