@@ -179,6 +179,8 @@ impl Model {
                 b.mass * b.com.jac.transpose() * b.com.jac + b.inertia * b.ang.transpose() * b.ang;
             force += b.com.jac.transpose() * (b.mass * (gravity - b.com.bias));
         }
+        // JᵀJ summed in different orders can differ in the last bit: make M exactly symmetric.
+        mass = 0.5 * (mass + mass.transpose());
         for e in &c.elements {
             force -= e.grad.transpose() * e.force(&q, &qd);
         }

@@ -43,12 +43,6 @@ pub struct Outputs {
     pub exit: ExitValues,
 }
 
-impl Default for Phase {
-    fn default() -> Self {
-        Phase::Held
-    }
-}
-
 impl Model {
     /// The outputs at (t, x) in `phase`; `exit` holds the exit values once the missile has left.
     pub fn outputs(

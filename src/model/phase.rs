@@ -7,9 +7,10 @@ use super::kinematics::X_R;
 use super::{Inputs, Model, State};
 
 /// Where the missile is.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Phase {
     /// On its rear stop: x_r = x_r0, ẋ_r = 0 (3 DOF).
+    #[default]
     Held = 0,
     /// Sliding along the tube (4 DOF).
     InTube = 1,

@@ -1,0 +1,336 @@
+//! The model against MODEL.md: test vector, mass-matrix properties, energy, equilibrium, ranges.
+#![allow(clippy::needless_range_loop)] // index loops mirror the matrix notation
+
+mod common;
+
+use common::Rng;
+use nalgebra::{Matrix4, Vector4};
+use shorad_launch::model::{Inputs, Model, Params, Phase, State, PARAMS};
+use shorad_launch::simulation::Simulator;
+use shorad_launch::solver::{Dopri5, OdeSystem, Tolerances};
+
+fn state(q: [f64; 4], qd: [f64; 4]) -> State {
+    let mut x = State::zeros();
+    for i in 0..4 {
+        x[i] = q[i];
+        x[4 + i] = qd[i];
+    }
+    x
+}
+
+fn close(a: f64, b: f64, rel: f64) -> bool {
+    (a - b).abs() <= rel * b.abs().max(1e-3)
+}
+
+#[test]
+fn test_vector_of_model_md() {
+    let model = Model::new(Params::default()).unwrap();
+    let x = state([0.01, 0.05, -0.1, 0.3], [0.5, 2.0, -4.0, 30.0]);
+    let t = 0.02;
+    let motor = model.schedule.at(t);
+    assert!(close(motor.thrust, 17896.0, 1e-9));
+    assert!(close(motor.mass, 16.868106, 1e-7), "{}", motor.mass);
+    assert!(close(motor.inertia, 5.830411, 1e-6), "{}", motor.inertia);
+
+    let eq = model.equations(t, &x, Phase::InTube, &Inputs::default());
+    let m_ref = Matrix4::new(
+        164.868106, -1.735320, 1.873505, 15.669485, -1.735320, 24.768518, 2.760801, -4.212216,
+        1.873505, 2.760801, 10.420541, 0.0, 15.669485, -4.212216, 0.0, 16.868106,
+    );
+    for i in 0..4 {
+        for j in 0..4 {
+            assert!(
+                (eq.mass[(i, j)] - m_ref[(i, j)]).abs() < 2e-6,
+                "M[{i},{j}] = {} != {}",
+                eq.mass[(i, j)],
+                m_ref[(i, j)]
+            );
+        }
+    }
+    let f_ref = [12350.8113, -1594.79256, 1684.17924, 17860.0599];
+    for i in 0..4 {
+        assert!(
+            close(eq.force[i], f_ref[i], 1e-8),
+            "f[{i}] = {}",
+            eq.force[i]
+        );
+    }
+    let a = model
+        .accelerations(t, &x, Phase::InTube, &Inputs::default())
+        .unwrap();
+    let qdd_ref = [-31.49681, 107.54208, 138.79187, 1114.92000];
+    for i in 0..4 {
+        assert!(close(a.qdd[i], qdd_ref[i], 1e-6), "qdd[{i}] = {}", a.qdd[i]);
+    }
+    let a2 = model
+        .accelerations(t, &x, Phase::Exited, &Inputs::default())
+        .unwrap();
+    let qdd2_ref = [3.568414, -54.186639, 157.226563, 0.0];
+    for i in 0..4 {
+        assert!(
+            close(a2.qdd[i], qdd2_ref[i], 1e-6),
+            "exited qdd[{i}] = {}",
+            a2.qdd[i]
+        );
+    }
+}
+
+#[test]
+fn exited_equations_match_the_separately_derived_three_dof_form() {
+    // MODEL.md §6: the phase-2 equations written out, at random states.
+    let p = Params::default();
+    let model = Model::new(p).unwrap();
+    let mut rng = Rng::new(7);
+    for _ in 0..200 {
+        let q = [
+            rng.uniform(-0.2, 0.2),
+            rng.uniform(-0.5, 0.5),
+            rng.uniform(-0.5, 0.5),
+            1.1,
+        ];
+        let qd = [
+            rng.uniform(-2.0, 2.0),
+            rng.uniform(-4.0, 4.0),
+            rng.uniform(-10.0, 10.0),
+            49.0,
+        ];
+        let x = state(q, qd);
+        let inp = Inputs::default();
+        let eq = model.equations(1.0, &x, Phase::Exited, &inp);
+        let (sp, cp) = q[1].sin_cos();
+        let l11 = model.preload.lambda11 + q[0] + p.legs_l1 * q[1];
+        let l12 = model.preload.lambda12 + q[0] - p.legs_l2 * q[1];
+        let l31 = model.preload.lambda31 + q[2] - q[1];
+        let s11 = p.legs_k1 * l11 + p.legs_c1 * (qd[0] + p.legs_l1 * qd[1]);
+        let s12 = p.legs_k2 * l12 + p.legs_c2 * (qd[0] - p.legs_l2 * qd[1]);
+        let s31 = p.sight_k * l31 + p.sight_c * (qd[2] - qd[1]);
+        let (mp, mv, h, g) = (p.stand_m, p.sight_m, p.sight_h, p.g);
+        let m = [
+            [mp + mv, -mv * h * sp, 0.0],
+            [-mv * h * sp, p.stand_j + mv * h * h, 0.0],
+            [0.0, 0.0, p.sight_j],
+        ];
+        let f = [
+            -(mp + mv) * g + mv * h * cp * qd[1] * qd[1] - s11 - s12,
+            mv * g * h * sp - p.legs_l1 * s11 + p.legs_l2 * s12 + s31,
+            -s31,
+        ];
+        for i in 0..3 {
+            for j in 0..3 {
+                assert!((eq.mass[(i, j)] - m[i][j]).abs() < 1e-12 * (1.0 + m[i][j].abs()));
+            }
+            assert!(
+                (eq.force[i] - f[i]).abs() < 1e-9 * (1.0 + f[i].abs()),
+                "f{i}"
+            );
+        }
+    }
+}
+
+#[test]
+fn mass_matrix_symmetric_positive_definite_in_every_phase() {
+    let model = Model::new(Params::default()).unwrap();
+    let mut rng = Rng::new(2026);
+    let mut checked = 0;
+    for phase in [Phase::Held, Phase::InTube, Phase::Exited] {
+        for _ in 0..1000 {
+            let q = [
+                rng.uniform(-0.3, 0.3),
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(-3.0, 3.0),
+            ];
+            let qd = [0.0; 4].map(|_| rng.uniform(-50.0, 50.0));
+            let t = rng.uniform(0.0, 1.2);
+            let eq = model.equations(t, &state(q, qd), phase, &Inputs::default());
+            let m = eq.mass;
+            assert_eq!(m, m.transpose(), "M not exactly symmetric");
+            // Positive definite on the coordinates that are free in this phase.
+            let active = if phase == Phase::InTube { 4 } else { 3 };
+            let block = m.view((0, 0), (active, active)).into_owned();
+            let eig = block.symmetric_eigenvalues();
+            let min = eig.iter().cloned().fold(f64::INFINITY, f64::min);
+            assert!(min > 1e-3, "phase {phase:?}: min eigenvalue {min}");
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, 3000);
+}
+
+struct Free<'a> {
+    model: &'a Model,
+}
+
+impl OdeSystem<8> for Free<'_> {
+    fn rhs(&self, t: f64, y: &State) -> State {
+        self.model
+            .derivative(t, y, Phase::InTube, &Inputs::default())
+    }
+}
+
+fn conservative() -> Params {
+    Params {
+        legs_c1: 0.0,
+        legs_c2: 0.0,
+        sight_c: 0.0,
+        motor_f: 0.0,
+        ..Params::default()
+    }
+}
+
+#[test]
+fn energy_is_conserved_without_damping_and_thrust() {
+    for (elevation, x0) in [
+        (Params::default().elevation, 0.0),
+        (35f64.to_radians(), 0.2),
+    ] {
+        let model = Model::new(Params {
+            elevation,
+            missile_x0: x0,
+            ..conservative()
+        })
+        .unwrap();
+        let sys = Free { model: &model };
+        let x0s = state([0.02, -0.05, 0.1, x0], [0.3, 1.0, -3.0, 12.0]);
+        let mut s = Dopri5::new(
+            Tolerances {
+                rtol: 1e-10,
+                atol: 1e-12,
+            },
+            0.0,
+            x0s,
+        );
+        s.restart(&sys, 0.0, x0s);
+        let e0 = model.energy(0.0, &x0s, Phase::InTube, &Inputs::default());
+        let mut worst: f64 = 0.0;
+        for k in 1..=300 {
+            while s.t() < k as f64 * 0.01 {
+                s.step(&sys, k as f64 * 0.01).unwrap();
+            }
+            let e = model.energy(s.t(), s.y(), Phase::InTube, &Inputs::default());
+            worst = worst.max(((e - e0) / e0).abs());
+        }
+        println!("elevation {elevation:.3} x0 {x0}: max |E-E0|/|E0| = {worst:.2e}");
+        assert!(worst < 1e-8, "energy drift {worst:e}");
+    }
+}
+
+#[test]
+fn energy_is_conserved_after_exit() {
+    let model = Model::new(conservative()).unwrap();
+    let mut sim = Simulator::new(conservative(), 1e-10, 0.0).unwrap();
+    let x0 = state([0.03, 0.1, -0.2, 1.1], [0.5, -2.0, 5.0, 0.0]);
+    sim.set_state(Phase::Exited, x0);
+    let e0 = model.energy(0.0, &x0, Phase::Exited, &Inputs::default());
+    let mut worst: f64 = 0.0;
+    for k in 1..=300 {
+        sim.advance_to(k as f64 * 0.01).unwrap();
+        let e = model.energy(sim.time(), sim.state(), Phase::Exited, &Inputs::default());
+        worst = worst.max(((e - e0) / e0).abs());
+    }
+    println!("3-DOF: max |E-E0|/|E0| = {worst:.2e}");
+    assert!(worst < 1e-8);
+}
+
+#[test]
+fn static_equilibrium_stays_at_rest_without_thrust() {
+    for recoil in [0.0, 0.38, 1.0] {
+        let p = Params {
+            motor_f: 0.0,
+            recoil,
+            ..Params::default()
+        };
+        let mut sim = Simulator::new(p, 1e-10, 0.0).unwrap();
+        let mut worst: f64 = 0.0;
+        for k in 1..=3000 {
+            sim.advance_to(k as f64 * 1e-3).unwrap();
+            let x = sim.state();
+            let dev = [
+                x[0],
+                x[1],
+                x[2],
+                x[3] - p.missile_x0,
+                x[4],
+                x[5],
+                x[6],
+                x[7],
+            ];
+            worst = dev.iter().fold(worst, |w, v| w.max(v.abs()));
+        }
+        assert_eq!(sim.phase(), Phase::Held);
+        println!("recoil {recoil}: max |x - x_static| = {worst:.2e}");
+        assert!(worst < 1e-12, "equilibrium drifted by {worst:e}");
+    }
+}
+
+#[test]
+fn static_preloads_of_model_md() {
+    let m = Model::new(Params::default()).unwrap();
+    assert!((m.preload.leg_loads[0] - 652.6814516129033).abs() < 1e-9);
+    assert!((m.preload.leg_loads[1] - 965.9685483870969).abs() < 1e-9);
+    assert!((m.preload.stop_reaction - 160.30961303163346).abs() < 1e-9);
+    assert!((m.preload.lambda11 + 0.1813).abs() < 1e-4);
+    assert!((m.preload.lambda12 + 0.0254).abs() < 1e-4);
+    // q = 0 is an equilibrium: zero acceleration while held, positive stop reaction.
+    let a = m
+        .accelerations(0.0, &m.initial_state(), Phase::Held, &Inputs::default())
+        .unwrap();
+    assert!(a.qdd.norm() < 1e-12, "{:?}", a.qdd);
+    assert!((a.stop_reaction - 160.30961303163346).abs() < 1e-9);
+}
+
+#[test]
+fn every_parameter_out_of_range_is_named() {
+    assert!(Params::default().validate().is_ok());
+    for spec in PARAMS {
+        for bad in [f64::NAN, f64::INFINITY, -1.0, 2.0] {
+            let mut p = Params::default();
+            (spec.set)(&mut p, bad);
+            if spec.range.contains(bad) && bad.is_finite() {
+                continue;
+            }
+            let err = Model::new(p).expect_err(spec.name);
+            assert_eq!(err.name, spec.name);
+            assert!(err.to_string().contains(spec.name), "{err}");
+            assert!(err.to_string().contains(&format!("{bad}")), "{err}");
+        }
+    }
+    let err = Params {
+        motor_t_rise: 2.0,
+        ..Params::default()
+    }
+    .validate()
+    .unwrap_err();
+    assert_eq!(err.name, "motor.tRise");
+    let err = Params {
+        motor_ve: 10.0,
+        ..Params::default()
+    }
+    .validate()
+    .unwrap_err();
+    assert_eq!(err.name, "missile.m0");
+}
+
+#[test]
+fn ground_inputs_move_the_leg_reactions() {
+    let mut sim = Simulator::new(
+        Params {
+            motor_f: 0.0,
+            ..Params::default()
+        },
+        1e-8,
+        0.0,
+    )
+    .unwrap();
+    let f0 = sim.outputs();
+    sim.set_inputs(Inputs {
+        y1: 0.01,
+        ..Inputs::default()
+    });
+    let f1 = sim.outputs();
+    // Raising the ground under the front leg compresses it by 1 cm at once.
+    assert!((f1.leg_f1 - f0.leg_f1 - 0.01 * 3600.0).abs() < 1e-9);
+    sim.advance_to(0.5).unwrap();
+    assert!(sim.state()[0].abs() > 1e-4, "the stand must move");
+    let _ = Vector4::<f64>::zeros();
+}

@@ -1,0 +1,203 @@
+//! The embedded Runge-Kutta solver on problems with known solutions.
+
+use nalgebra::SVector;
+use shorad_launch::solver::{
+    find_root, Direction, Dopri5, EventFunctions, OdeSystem, Outcome, SolverError, Tolerances,
+};
+
+type V2 = SVector<f64, 2>;
+
+/// y' = -2 t y², y(0) = 1: y = 1 / (1 + t²); second component z' = y, z = atan t.
+struct Rational;
+impl OdeSystem<2> for Rational {
+    fn rhs(&self, t: f64, y: &V2) -> V2 {
+        V2::new(-2.0 * t * y[0] * y[0], y[0])
+    }
+}
+
+/// y' = y cos t: y = exp(sin t); z' = -z y: z = exp(-∫exp(sin t)) (only y is checked).
+struct Periodic;
+impl OdeSystem<2> for Periodic {
+    fn rhs(&self, t: f64, y: &V2) -> V2 {
+        V2::new(y[0] * t.cos(), -y[1] * y[0])
+    }
+}
+
+/// x'' = -x: x = sin t, with an event where x rises through 0.5 (t = π/6).
+struct Oscillator;
+impl OdeSystem<2> for Oscillator {
+    fn rhs(&self, _t: f64, y: &V2) -> V2 {
+        V2::new(y[1], -y[0])
+    }
+}
+impl EventFunctions<2, 1> for Oscillator {
+    fn events(&self, _t: f64, y: &V2) -> [f64; 1] {
+        [y[0] - 0.5]
+    }
+    fn directions(&self) -> [Direction; 1] {
+        [Direction::Rising]
+    }
+}
+
+fn tol(rtol: f64) -> Tolerances {
+    Tolerances { rtol, atol: rtol }
+}
+
+#[test]
+fn observed_order_is_five() {
+    let err = |n: usize| {
+        let y0 = V2::new(1.0, 1.0);
+        let mut s = Dopri5::new(tol(1e-6), 0.0, y0);
+        s.restart(&Periodic, 0.0, y0);
+        let h = 4.0 / n as f64;
+        for _ in 0..n {
+            s.fixed_step(&Periodic, h).unwrap();
+        }
+        (s.y()[0] - s.t().sin().exp()).abs()
+    };
+    let errors: Vec<f64> = [40, 80, 160].iter().map(|&n| err(n)).collect();
+    for w in errors.windows(2) {
+        let order = (w[0] / w[1]).log2();
+        println!(
+            "errors {:.3e} -> {:.3e}: observed order {order:.3}",
+            w[0], w[1]
+        );
+    }
+    for w in errors.windows(2) {
+        let order = (w[0] / w[1]).log2();
+        assert!((order - 5.0).abs() < 0.3, "observed order {order}");
+    }
+}
+
+#[test]
+fn dense_output_is_fourth_order_between_steps() {
+    let err = |n: usize| {
+        let y0 = V2::new(1.0, 0.0);
+        let mut s = Dopri5::new(tol(1e-6), 0.0, y0);
+        s.restart(&Rational, 0.0, y0);
+        let h = 2.0 / n as f64;
+        let mut worst: f64 = 0.0;
+        for _ in 0..n {
+            s.fixed_step(&Rational, h).unwrap();
+            let (a, b) = s.last_step();
+            for k in 1..4 {
+                let t = a + (b - a) * k as f64 / 4.0;
+                worst = worst.max((s.interpolate(t)[0] - 1.0 / (1.0 + t * t)).abs());
+            }
+        }
+        worst
+    };
+    let order = (err(20) / err(40)).log2();
+    println!("dense output: observed local order {order:.3}");
+    assert!(order > 3.7, "dense output order {order}");
+}
+
+#[test]
+fn adaptive_error_follows_tolerance_and_lands_on_stop_time() {
+    for rtol in [1e-4, 1e-7, 1e-10] {
+        let y0 = V2::new(1.0, 0.0);
+        let mut s = Dopri5::new(tol(rtol), 0.0, y0);
+        s.restart(&Rational, 0.0, y0);
+        let t_end = 3.0;
+        while s.t() < t_end {
+            s.step(&Rational, t_end).unwrap();
+        }
+        assert_eq!(s.t(), t_end, "stop time must be hit exactly");
+        let e = (s.y()[0] - 0.1).abs();
+        println!("rtol {rtol:e}: error {e:.2e}, {:?}", s.stats());
+        assert!(e < 100.0 * rtol, "error {e} at rtol {rtol}");
+    }
+}
+
+#[test]
+fn event_time_is_located_to_1e_10() {
+    let y0 = V2::new(0.0, 1.0);
+    let mut s = Dopri5::new(tol(1e-12), 0.0, y0);
+    s.restart(&Oscillator, 0.0, y0);
+    let out = s.integrate(&Oscillator, 2.0).unwrap();
+    let Outcome::Event { index, t } = out else {
+        panic!("no event: {out:?}")
+    };
+    assert_eq!(index, 0);
+    let exact = std::f64::consts::FRAC_PI_6;
+    println!("event at {t:.15}, error {:.2e}", (t - exact).abs());
+    assert!((t - exact).abs() < 1e-10);
+    assert_eq!(s.t(), t);
+    assert!((s.y()[0] - 0.5).abs() < 1e-10);
+    // Restart past the event: the next crossing is a full period later.
+    let y = *s.y();
+    s.restart(&Oscillator, t, y);
+    match s.integrate(&Oscillator, 10.0).unwrap() {
+        Outcome::Event { t: t2, .. } => {
+            assert!((t2 - exact - 2.0 * std::f64::consts::PI).abs() < 1e-9)
+        }
+        o => panic!("{o:?}"),
+    }
+    // Reaching the stop time when no event lies before it.
+    let mut s = Dopri5::new(tol(1e-12), 0.0, y0);
+    s.restart(&Oscillator, 0.0, y0);
+    assert_eq!(s.integrate(&Oscillator, 0.3).unwrap(), Outcome::Reached);
+    assert_eq!(s.t(), 0.3);
+}
+
+#[test]
+fn root_finder_brackets_to_tolerance() {
+    let g = |t: f64| t.powi(3) - 2.0;
+    let r = find_root(g, 0.0, 2.0, g(0.0), g(2.0), 1e-14);
+    assert!((r - 2f64.cbrt()).abs() < 1e-13);
+    assert!(g(r) >= 0.0, "returns the side where the event has happened");
+}
+
+struct Blowup;
+impl OdeSystem<1> for Blowup {
+    fn rhs(&self, _t: f64, y: &SVector<f64, 1>) -> SVector<f64, 1> {
+        // y' = y², y(0) = 1: infinite at t = 1.
+        SVector::<f64, 1>::new(y[0] * y[0])
+    }
+}
+
+struct NanAfter;
+impl OdeSystem<1> for NanAfter {
+    fn rhs(&self, t: f64, _y: &SVector<f64, 1>) -> SVector<f64, 1> {
+        SVector::<f64, 1>::new(if t > 0.5 { f64::NAN } else { 1.0 })
+    }
+}
+
+#[test]
+fn failures_are_typed_errors() {
+    let y0 = SVector::<f64, 1>::new(1.0);
+    let mut s = Dopri5::new(tol(1e-8), 0.0, y0);
+    s.restart(&Blowup, 0.0, y0);
+    let mut r = Ok(());
+    while r.is_ok() && s.t() < 2.0 {
+        r = s.step(&Blowup, 2.0);
+    }
+    assert!(
+        matches!(
+            r,
+            Err(SolverError::StepSizeUnderflow { .. }) | Err(SolverError::NonFinite { .. })
+        ),
+        "{r:?}"
+    );
+    assert!(s.t() < 1.0 + 1e-6, "stopped at {}", s.t());
+
+    let mut s = Dopri5::new(tol(1e-8), 0.0, y0);
+    s.restart(&NanAfter, 0.0, y0);
+    let mut r = Ok(());
+    while r.is_ok() && s.t() < 2.0 {
+        r = s.step(&NanAfter, 2.0);
+    }
+    assert!(matches!(r, Err(SolverError::NonFinite { .. })), "{r:?}");
+    assert!(s.y()[0].is_finite());
+
+    let mut s = Dopri5::new(tol(1e-8), 1.0, y0);
+    s.restart(&NanAfter, 1.0, y0);
+    assert!(matches!(
+        s.step(&NanAfter, 0.5),
+        Err(SolverError::BadTarget { .. })
+    ));
+    assert!(matches!(
+        s.step(&NanAfter, f64::NAN),
+        Err(SolverError::BadTarget { .. })
+    ));
+}
