@@ -5,6 +5,7 @@
 //! - [`solver`]: an embedded Dormand-Prince 5(4) with dense output and event location;
 //! - [`simulation`]: the launch run by the solver: phases, events, outputs;
 
+pub mod fmu;
 pub mod model;
 pub mod simulation;
 pub mod solver;

@@ -20,7 +20,7 @@ pub const STATES: usize = 8;
 pub type State = SVector<f64, STATES>;
 
 /// Ground displacements and rates under the front (1) and rear (2) legs.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Inputs {
     pub y1: f64,
     pub y2: f64,
@@ -37,7 +37,7 @@ impl Inputs {
 }
 
 /// Static pre-deflections of the springs, which make q = 0 the loaded equilibrium (MODEL.md §7).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Preload {
     pub lambda11: f64,
     pub lambda12: f64,
@@ -66,7 +66,7 @@ impl Preload {
 }
 
 /// A validated parameter set with what follows from it.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Model {
     pub params: Params,
     pub schedule: Schedule,

@@ -5,7 +5,7 @@ use super::kinematics::{PHI_P, PHI_V, X_R, Y_P};
 use super::{Inputs, Model, MotorState, Phase, State};
 
 /// Values frozen at the tube exit instant (taken just before the missile leaves).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ExitValues {
     pub time: f64,
     pub x: f64,
@@ -39,6 +39,8 @@ pub struct Outputs {
     pub leg_f1: f64,
     pub leg_f2: f64,
     pub phase: Phase,
+    /// When the missile left its stop (zero until then; set by the simulation).
+    pub release_time: f64,
     /// Zero until the exit.
     pub exit: ExitValues,
 }
@@ -92,6 +94,7 @@ impl Model {
             leg_f1: leg(0),
             leg_f2: leg(1),
             phase,
+            release_time: 0.0,
             exit,
         }
     }

@@ -95,7 +95,7 @@ pub struct ParamSpec {
 macro_rules! parameters {
     ($( $field:ident : $name:literal, $unit:literal, $range:ident, $default:expr, $desc:literal; )*) => {
         /// All model parameters (SI units).
-        #[derive(Clone, Copy, Debug, PartialEq)]
+        #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
         pub struct Params { $( #[doc = $desc] pub $field: f64, )* }
 
         impl Default for Params {

@@ -7,7 +7,9 @@ use super::kinematics::X_R;
 use super::{Inputs, Model, State};
 
 /// Where the missile is.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[derive(
+    Clone, Copy, Debug, Default, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize,
+)]
 pub enum Phase {
     /// On its rear stop: x_r = x_r0, ẋ_r = 0 (3 DOF).
     #[default]

@@ -3,7 +3,7 @@
 use super::Params;
 
 /// The ramp-plateau thrust law and the mass it burns, shifted by the ignition time.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Schedule {
     t_fire: f64,
     t_rise: f64,

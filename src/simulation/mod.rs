@@ -48,7 +48,7 @@ impl EventFunctions<STATES, EVENTS> for Segment<'_> {
 }
 
 /// A launch in progress: the model, the integrator, the phase, and what happened so far.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Simulator {
     model: Model,
     solver: Dopri5<STATES>,
@@ -121,13 +121,33 @@ impl Simulator {
 
     /// The outputs at the current time.
     pub fn outputs(&self) -> Outputs {
-        self.model.outputs(
+        let mut o = self.model.outputs(
             self.t,
             &self.x,
             self.phase,
             &self.inputs,
             self.exit.as_ref(),
-        )
+        );
+        o.release_time = self.release_time.unwrap_or(0.0);
+        o
+    }
+
+    /// Checks a simulator read from outside (a deserialized FMU state): the model must be
+    /// what its parameters give, and every number finite.
+    pub fn check(&self) -> Result<(), String> {
+        let model = Model::new(self.model.params).map_err(|e| e.to_string())?;
+        if model != self.model {
+            return Err("model inconsistent with its parameters".into());
+        }
+        let finite = self.t.is_finite()
+            && self.x.iter().all(|v| v.is_finite())
+            && self.inputs.is_finite()
+            && self.solver.t().is_finite()
+            && self.solver.y().iter().all(|v| v.is_finite());
+        if !finite {
+            return Err("non-finite time or state".into());
+        }
+        Ok(())
     }
 
     fn next_breakpoint(&self) -> f64 {

@@ -1,103 +1,101 @@
-//! The launch figures of MODEL.md §8/§10: event times, peaks, dominant frequency, settling.
+//! The launch figures of MODEL.md §8/§10 from sampled outputs: event times, peaks, dominant
+//! frequency, settling times.
 
 use std::fmt;
 
-use super::Simulator;
-use crate::model::{Outputs, Params};
-use crate::solver::SolverError;
-
-/// Outputs sampled on a uniform grid.
+/// Outputs sampled on a uniform grid, as named columns (FMI output names).
 pub struct Trajectory {
     pub dt: f64,
-    pub samples: Vec<(f64, Outputs)>,
-    pub release_time: Option<f64>,
-    pub exit_time: Option<f64>,
-    pub exit_speed: Option<f64>,
-}
-
-/// Runs a launch from 0 to `t_end`, sampling every `dt`.
-pub fn run(
-    params: Params,
-    rtol: f64,
-    dt: f64,
-    t_end: f64,
-) -> Result<Trajectory, Box<dyn std::error::Error>> {
-    let mut sim = Simulator::new(params, rtol, 0.0)?;
-    let n = (t_end / dt).round() as usize;
-    let mut samples = Vec::with_capacity(n + 1);
-    for i in 0..=n {
-        let t = i as f64 * dt;
-        sim.advance_to(t)
-            .map_err(|e: SolverError| Box::new(e) as Box<dyn std::error::Error>)?;
-        samples.push((t, sim.outputs()));
-    }
-    Ok(Trajectory {
-        dt,
-        samples,
-        release_time: sim.release_time(),
-        exit_time: sim.exit().map(|e| e.time),
-        exit_speed: sim.exit().map(|e| e.speed),
-    })
+    pub time: Vec<f64>,
+    pub names: Vec<String>,
+    pub columns: Vec<Vec<f64>>,
 }
 
 impl Trajectory {
-    pub fn signal(&self, f: impl Fn(&Outputs) -> f64) -> Vec<f64> {
-        self.samples.iter().map(|(_, o)| f(o)).collect()
+    pub fn new(dt: f64, names: Vec<String>) -> Self {
+        let columns = vec![Vec::new(); names.len()];
+        Self {
+            dt,
+            time: Vec::new(),
+            names,
+            columns,
+        }
     }
 
-    /// max |signal| and when it occurs.
-    pub fn peak(&self, f: impl Fn(&Outputs) -> f64) -> (f64, f64) {
-        self.samples
+    pub fn push(&mut self, t: f64, values: &[f64]) {
+        self.time.push(t);
+        for (c, v) in self.columns.iter_mut().zip(values) {
+            c.push(*v);
+        }
+    }
+
+    pub fn column(&self, name: &str) -> &[f64] {
+        let i = self
+            .names
             .iter()
-            .map(|(t, o)| (f(o).abs(), *t))
+            .position(|n| n == name)
+            .unwrap_or_else(|| panic!("no column {name}"));
+        &self.columns[i]
+    }
+
+    fn last(&self, name: &str) -> f64 {
+        self.column(name).last().copied().unwrap_or(f64::NAN)
+    }
+
+    /// max |x| and when it occurs.
+    pub fn peak(&self, name: &str) -> (f64, f64) {
+        self.column(name)
+            .iter()
+            .zip(&self.time)
+            .map(|(v, t)| (v.abs(), *t))
             .fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a })
     }
 
-    /// The last time |signal| exceeds 5 % of its peak.
-    pub fn settling(&self, f: impl Fn(&Outputs) -> f64 + Copy) -> f64 {
-        let (peak, _) = self.peak(f);
-        self.samples
+    /// The last time |x| exceeds 5 % of its peak.
+    pub fn settling(&self, name: &str) -> f64 {
+        let (peak, _) = self.peak(name);
+        self.column(name)
             .iter()
+            .zip(&self.time)
             .rev()
-            .find(|(_, o)| f(o).abs() > 0.05 * peak)
-            .map_or(0.0, |(t, _)| *t)
+            .find(|(v, _)| v.abs() > 0.05 * peak)
+            .map_or(0.0, |(_, t)| *t)
     }
 
     /// The frequency of the highest peak above 0.3 Hz of the Hann-windowed, 16× zero-padded
-    /// discrete Fourier transform of the signal over [from, end] (evaluated bin by bin).
-    pub fn dominant_frequency(&self, f: impl Fn(&Outputs) -> f64, from: f64, f_max: f64) -> f64 {
+    /// discrete Fourier transform of x over [from, end] (evaluated bin by bin up to `f_max`).
+    pub fn dominant_frequency(&self, name: &str, from: f64, f_max: f64) -> f64 {
         let x: Vec<f64> = self
-            .samples
+            .column(name)
             .iter()
-            .filter(|(t, _)| *t >= from)
-            .map(|(_, o)| f(o))
+            .zip(&self.time)
+            .filter(|(_, t)| **t >= from)
+            .map(|(v, _)| *v)
             .collect();
         let n = x.len();
         if n < 2 {
             return 0.0;
         }
-        let w: Vec<f64> = (0..n)
-            .map(|i| {
-                let s = (std::f64::consts::PI * i as f64 / (n - 1) as f64).sin();
-                x[i] * s * s
+        let w: Vec<f64> = x
+            .iter()
+            .enumerate()
+            .map(|(i, v)| {
+                v * (std::f64::consts::PI * i as f64 / (n - 1) as f64)
+                    .sin()
+                    .powi(2)
             })
             .collect();
-        let padded = 16 * n;
-        let df = 1.0 / (padded as f64 * self.dt);
+        let padded = (16 * n) as f64;
+        let df = 1.0 / (padded * self.dt);
         let (mut best, mut best_f) = (0.0, 0.0);
-        let k0 = (0.3 / df).ceil() as usize;
-        let k1 = (f_max / df).floor() as usize;
-        for k in k0..=k1 {
-            let omega = 2.0 * std::f64::consts::PI * k as f64 / padded as f64;
-            let (c, s) = (omega.cos(), omega.sin());
-            let (mut re, mut im) = (1.0, 0.0);
-            let (mut sr, mut si) = (0.0, 0.0);
+        for k in (0.3 / df).ceil() as usize..=(f_max / df).floor() as usize {
+            let omega = 2.0 * std::f64::consts::PI * k as f64 / padded;
+            let (s, c) = omega.sin_cos();
+            let (mut re, mut im, mut sr, mut si) = (1.0, 0.0, 0.0, 0.0);
             for v in &w {
                 sr += v * re;
                 si -= v * im;
-                let r = re * c - im * s;
-                im = re * s + im * c;
-                re = r;
+                (re, im) = (re * c - im * s, re * s + im * c);
             }
             let mag = sr * sr + si * si;
             if mag > best {
@@ -109,69 +107,71 @@ impl Trajectory {
     }
 }
 
-/// The figures the main job prints.
+/// One printed figure: what, the simulated value, when it peaks, the paper's value, unit.
+pub struct Row {
+    pub name: String,
+    pub value: f64,
+    pub at: Option<f64>,
+    pub paper: Option<f64>,
+    pub unit: &'static str,
+}
+
+/// The figures the main job prints, next to the paper's (MODEL.md §10.1).
 pub struct Summary {
-    pub release_time: f64,
-    pub exit_time: f64,
-    pub exit_speed: f64,
-    pub travel: f64,
-    pub rows: Vec<(&'static str, f64, f64, &'static str, Option<f64>)>,
+    pub rows: Vec<Row>,
 }
 
 impl Summary {
-    pub fn of(tr: &Trajectory, params: &Params) -> Self {
-        let exit_time = tr.exit_time.unwrap_or(f64::NAN);
-        let last = tr.samples.last().map(|s| s.1).unwrap_or_default();
-        let travel = last.missile_x - params.missile_x0;
-        let row = |name, f: fn(&Outputs) -> f64, unit, paper| {
-            let (v, t) = tr.peak(f);
-            (name, v, t, unit, paper)
+    /// `x0` is the loaded missile position (the travel is measured from it).
+    pub fn of(tr: &Trajectory, x0: f64) -> Self {
+        let exit = tr.last("missile.tExit");
+        let fixed = |name: &str, value, paper, unit| Row {
+            name: name.into(),
+            value,
+            at: None,
+            paper,
+            unit,
         };
-        let rows = vec![
-            row("max |stand.phi|", |o| o.stand_phi, "rad", Some(0.21)),
-            row("max |stand.w|", |o| o.stand_w, "rad/s", Some(3.1)),
-            row("max |stand.alpha|", |o| o.stand_alpha, "rad/s2", Some(11.7)),
-            row("max |sight.phi|", |o| o.sight_phi, "rad", Some(0.5)),
-            row("max |sight.w|", |o| o.sight_w, "rad/s", Some(10.0)),
-            row("max |sight.alpha|", |o| o.sight_alpha, "rad/s2", Some(13.4)),
-            row("max |stand.a|", |o| o.stand_a, "m/s2", Some(41.0)),
-            row("max |stand.y|", |o| o.stand_y, "m", None),
-            (
-                "f(stand.a) after exit",
-                tr.dominant_frequency(|o| o.stand_a, exit_time, 50.0),
-                f64::NAN,
-                "Hz",
-                Some(4.0),
-            ),
-            (
-                "settling 5% stand.phi",
-                tr.settling(|o| o.stand_phi),
-                f64::NAN,
-                "s",
-                Some(2.0),
-            ),
-            (
-                "settling 5% sight.phi",
-                tr.settling(|o| o.sight_phi),
-                f64::NAN,
-                "s",
-                Some(2.5),
-            ),
-            (
-                "settling 5% stand.a",
-                tr.settling(|o| o.stand_a),
-                f64::NAN,
-                "s",
-                Some(3.0),
-            ),
+        let mut rows = vec![
+            fixed("release time", tr.last("missile.tRelease"), None, "s"),
+            fixed("exit time", exit, Some(0.05), "s"),
+            fixed("exit speed", tr.last("missile.vExit"), Some(49.0), "m/s"),
+            fixed("travel at exit", tr.last("missile.x") - x0, Some(1.1), "m"),
         ];
-        Self {
-            release_time: tr.release_time.unwrap_or(f64::NAN),
-            exit_time,
-            exit_speed: tr.exit_speed.unwrap_or(f64::NAN),
-            travel,
-            rows,
+        for (name, paper, unit) in [
+            ("stand.phi", Some(0.21), "rad"),
+            ("stand.w", Some(3.1), "rad/s"),
+            ("stand.alpha", Some(11.7), "rad/s2"),
+            ("sight.phi", Some(0.5), "rad"),
+            ("sight.w", Some(10.0), "rad/s"),
+            ("sight.alpha", Some(13.4), "rad/s2"),
+            ("stand.a", Some(41.0), "m/s2"),
+            ("stand.y", None, "m"),
+        ] {
+            let (value, at) = tr.peak(name);
+            rows.push(Row {
+                name: format!("max |{name}|"),
+                value,
+                at: Some(at),
+                paper,
+                unit,
+            });
         }
+        rows.push(fixed(
+            "f(stand.a) after exit",
+            tr.dominant_frequency("stand.a", exit, 50.0),
+            Some(4.0),
+            "Hz",
+        ));
+        for (name, paper) in [("stand.phi", 2.0), ("sight.phi", 2.5), ("stand.a", 3.0)] {
+            rows.push(fixed(
+                &format!("5% settling of {name}"),
+                tr.settling(name),
+                Some(paper),
+                "s",
+            ));
+        }
+        Self { rows }
     }
 }
 
@@ -179,36 +179,17 @@ impl fmt::Display for Summary {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(
             f,
-            "{:<26} {:>12} {:>9} {:>8} {:>8}",
-            "quantity", "simulated", "at t [s]", "paper", "unit"
+            "{:<26} {:>13} {:>9} {:>8}  unit",
+            "quantity", "simulated", "at t [s]", "paper"
         )?;
-        let line = |f: &mut fmt::Formatter<'_>,
-                    name: &str,
-                    v: f64,
-                    t: f64,
-                    paper: Option<f64>,
-                    unit: &str| {
-            let t = if t.is_nan() {
-                String::new()
-            } else {
-                format!("{t:.4}")
-            };
-            let p = paper.map_or(String::new(), |p| format!("{p}"));
-            writeln!(f, "{name:<26} {v:>12.6} {t:>9} {p:>8} {unit:>8}")
-        };
-        line(f, "release time", self.release_time, f64::NAN, None, "s")?;
-        line(f, "exit time", self.exit_time, f64::NAN, Some(0.05), "s")?;
-        line(
-            f,
-            "exit speed",
-            self.exit_speed,
-            f64::NAN,
-            Some(49.0),
-            "m/s",
-        )?;
-        line(f, "travel at exit", self.travel, f64::NAN, Some(1.1), "m")?;
-        for (name, v, t, unit, paper) in &self.rows {
-            line(f, name, *v, *t, *paper, unit)?;
+        for r in &self.rows {
+            let at = r.at.map_or(String::new(), |t| format!("{t:.4}"));
+            let paper = r.paper.map_or(String::new(), |p| p.to_string());
+            writeln!(
+                f,
+                "{:<26} {:>13.6} {at:>9} {paper:>8}  {}",
+                r.name, r.value, r.unit
+            )?;
         }
         Ok(())
     }

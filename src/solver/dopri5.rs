@@ -50,7 +50,7 @@ const BETA: f64 = 0.04;
 const EXPO: f64 = 0.2 - BETA * 0.75;
 
 /// The integrator's whole state, plain data: copying it copies the integration.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Dopri5<const N: usize> {
     tol: Tolerances,
     t: f64,

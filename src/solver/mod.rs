@@ -22,7 +22,7 @@ pub trait EventFunctions<const N: usize, const NE: usize> {
 }
 
 /// Error weights: a component's error is measured against atol + rtol |y|.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Tolerances {
     pub rtol: f64,
     pub atol: f64,
@@ -39,7 +39,7 @@ impl Tolerances {
 }
 
 /// Work counters.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Stats {
     pub rhs_evals: u64,
     pub accepted: u64,

@@ -1,0 +1,290 @@
+//! An FMU instance: the state machine around a model, and every API operation on Rust
+//! values (the C pointers are dealt with in ffi.rs).
+
+use model_description::{Causality, Initial, Variability};
+
+use crate::logging::{Logger, LOG_CALLS, LOG_ERROR, LOG_EVENTS};
+use crate::machine::{Call, State};
+use crate::model::{EventLog, Experiment, Model, VarInfo, VarKind};
+use crate::types::fmi2Status;
+
+pub type Result<T> = std::result::Result<T, String>;
+
+/// An instance of model M with its state machine.
+pub struct Instance<M: Model> {
+    pub(crate) logger: Logger,
+    pub(crate) state: State,
+    pub(crate) experiment: Experiment,
+    pub(crate) time: f64,
+    pub(crate) model: M,
+}
+
+struct Events<'a>(&'a Logger);
+
+impl EventLog for Events<'_> {
+    fn event(&self, message: std::fmt::Arguments<'_>) {
+        if self.0.enabled(LOG_EVENTS) {
+            self.0
+                .log(fmi2Status::fmi2OK, LOG_EVENTS, &message.to_string());
+        }
+    }
+}
+
+impl<M: Model> Instance<M> {
+    pub fn new(logger: Logger) -> Self {
+        Self {
+            logger,
+            state: State::Instantiated,
+            experiment: Experiment::default(),
+            time: 0.0,
+            model: M::new(),
+        }
+    }
+
+    pub fn state(&self) -> State {
+        self.state
+    }
+    pub fn logger(&self) -> &Logger {
+        &self.logger
+    }
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+
+    /// Refuses a call that the state machine does not allow now.
+    pub fn check(&self, call: &Call) -> Result<()> {
+        if call.allowed.contains(self.state) {
+            Ok(())
+        } else {
+            Err(format!(
+                "{} is not allowed in state {}",
+                call.name, self.state
+            ))
+        }
+    }
+
+    /// Records a failed call: logs why and moves to the error state.
+    pub fn fail(&mut self, call: &Call, message: &str) {
+        let was = self.state;
+        if self.state != State::Fatal {
+            self.state = State::Error;
+        }
+        self.logger.log(
+            fmi2Status::fmi2Error,
+            LOG_ERROR,
+            &format!("{}: {message} (state was {was})", call.name),
+        );
+    }
+
+    pub fn log_call(&self, call: &Call, args: std::fmt::Arguments<'_>) {
+        if self.logger.enabled(LOG_CALLS) {
+            self.logger.log(
+                fmi2Status::fmi2OK,
+                LOG_CALLS,
+                &format!("{}({args}) -> state {}", call.name, self.state),
+            );
+        }
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<()> {
+        self.logger.set(on, categories)
+    }
+
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<()> {
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol > 0.0 && tol < 1.0) {
+                return Err(format!("tolerance {tol} is not in (0, 1)"));
+            }
+        }
+        if !start.is_finite() {
+            return Err(format!("startTime {start} is not finite"));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return Err(format!(
+                    "stopTime {stop} is not finite and >= startTime {start}"
+                ));
+            }
+        }
+        self.experiment = Experiment {
+            tolerance,
+            start,
+            stop,
+        };
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<()> {
+        self.time = self.experiment.start;
+        self.state = State::InitializationMode;
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Result<()> {
+        self.model.exit_initialization(&self.experiment)?;
+        self.state = State::StepComplete;
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> Result<()> {
+        self.state = State::Terminated;
+        Ok(())
+    }
+
+    pub fn reset(&mut self) -> Result<()> {
+        self.model = M::new();
+        self.experiment = Experiment::default();
+        self.time = 0.0;
+        self.state = State::Instantiated;
+        Ok(())
+    }
+
+    fn variable(vr: u32, kind: VarKind) -> Result<VarInfo> {
+        let info = M::variable(vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
+        if info.kind != kind {
+            return Err(format!(
+                "value reference {vr} ({}) is of type {:?}, not {kind:?}",
+                info.name, info.kind
+            ));
+        }
+        Ok(info)
+    }
+
+    /// May the variable be set in the current state (FMI 2.0 state table, footnotes)?
+    fn settable(&self, vr: u32, kind: VarKind) -> Result<VarInfo> {
+        let v = Self::variable(vr, kind)?;
+        let input = v.causality == Causality::Input;
+        let ok = v.variability != Variability::Constant
+            && match self.state {
+                State::Instantiated => {
+                    input || matches!(v.initial, Some(Initial::Exact | Initial::Approx))
+                }
+                State::InitializationMode => input || v.initial == Some(Initial::Exact),
+                State::StepComplete => {
+                    input
+                        || (v.causality == Causality::Parameter
+                            && v.variability == Variability::Tunable)
+                }
+                _ => false,
+            };
+        if ok {
+            Ok(v)
+        } else {
+            Err(format!(
+                "{} (value reference {vr}, causality {:?}, variability {:?}) cannot be set in state {}",
+                v.name, v.causality, v.variability, self.state
+            ))
+        }
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<()> {
+        for (vr, out) in vrs.iter().zip(values) {
+            Self::variable(*vr, VarKind::Real)?;
+            *out = self.model.get_real(*vr)?;
+        }
+        Ok(())
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
+        for (vr, v) in vrs.iter().zip(values) {
+            let info = self.settable(*vr, VarKind::Real)?;
+            if !v.is_finite() {
+                return Err(format!("value {v} for {} is not finite", info.name));
+            }
+            self.model.set_real(*vr, *v)?;
+        }
+        Ok(())
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<()> {
+        for (vr, out) in vrs.iter().zip(values) {
+            Self::variable(*vr, VarKind::Integer)?;
+            *out = self.model.get_integer(*vr)?;
+        }
+        Ok(())
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
+        for (vr, v) in vrs.iter().zip(values) {
+            self.settable(*vr, VarKind::Integer)?;
+            self.model.set_integer(*vr, *v)?;
+        }
+        Ok(())
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<()> {
+        for (vr, out) in vrs.iter().zip(values) {
+            Self::variable(*vr, VarKind::Boolean)?;
+            *out = self.model.get_boolean(*vr)? as i32;
+        }
+        Ok(())
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
+        for (vr, v) in vrs.iter().zip(values) {
+            self.settable(*vr, VarKind::Boolean)?;
+            self.model.set_boolean(*vr, *v != 0)?;
+        }
+        Ok(())
+    }
+
+    /// Checks string value references (the model has no String variables to read or write).
+    pub fn check_strings(&self, vrs: &[u32]) -> Result<()> {
+        for vr in vrs {
+            Self::variable(*vr, VarKind::String)?;
+        }
+        Err("this model has no String variables".into())
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
+        if !t.is_finite() {
+            return Err(format!("currentCommunicationPoint {t} is not finite"));
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!("communicationStepSize {h} is not finite and > 0"));
+        }
+        let slack = 1e-12 * self.time.abs().max(1.0);
+        if (t - self.time).abs() > slack {
+            return Err(format!(
+                "currentCommunicationPoint {t} is not where the last step ended ({})",
+                self.time
+            ));
+        }
+        let end = t + h;
+        if let Some(stop) = self.experiment.stop {
+            if end > stop + 1e-12 * stop.abs().max(1.0) {
+                return Err(format!("the step to {end} passes the stop time {stop}"));
+            }
+        }
+        let events = Events(&self.logger);
+        match self.model.do_step(self.time, end, &events) {
+            Ok(()) => {
+                self.time = end;
+                Ok(())
+            }
+            Err(e) => Err(format!("step from {t} to {end} failed: {e}")),
+        }
+    }
+
+    pub fn last_successful_time(&self) -> f64 {
+        self.time
+    }
+
+    /// A copy of the instance's state (for fmi2GetFMUstate).
+    pub fn snapshot(&self) -> crate::Snapshot<M> {
+        crate::Snapshot::new(self.state, self.experiment, self.time, self.model.clone())
+    }
+
+    /// Restores a copy made by `snapshot`.
+    pub fn restore(&mut self, s: &crate::Snapshot<M>) {
+        self.state = s.state;
+        self.experiment = s.experiment;
+        self.time = s.time;
+        self.model = s.model.clone();
+    }
+}

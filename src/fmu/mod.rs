@@ -1,0 +1,169 @@
+//! The launch as an FMI 2.0 Co-Simulation model: the variable table, the model description,
+//! and the `fmi2::Model` implementation that the generic layer exports.
+
+pub mod description;
+pub mod variables;
+
+use fmi2::{EventLog, Experiment, VarInfo};
+use serde::{Deserialize, Serialize};
+
+use crate::model::{Inputs, Outputs, Params, Phase};
+use crate::simulation::Simulator;
+use variables::{variable, Access, GUID};
+
+pub const MODEL_IDENTIFIER: &str = "ShoradLaunch";
+/// Relative tolerance of the embedded solver when the experiment gives none.
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+
+/// One FMU instance's model: parameters and inputs as set, and the simulation once
+/// initialization has ended.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Launcher {
+    params: Params,
+    inputs: Inputs,
+    sim: Option<Simulator>,
+    #[serde(skip)]
+    cache: Option<Outputs>,
+}
+
+impl Launcher {
+    /// The outputs now; before the end of initialization, those of the static equilibrium.
+    fn outputs(&mut self) -> Result<&Outputs, String> {
+        if self.cache.is_none() {
+            let o = match &self.sim {
+                Some(sim) => sim.outputs(),
+                None => {
+                    let mut sim = Simulator::new(self.params, DEFAULT_TOLERANCE, 0.0)
+                        .map_err(|e| e.to_string())?;
+                    sim.set_inputs(self.inputs);
+                    sim.outputs()
+                }
+            };
+            self.cache = Some(o);
+        }
+        Ok(self.cache.as_ref().expect("just filled"))
+    }
+
+    fn var(vr: u32) -> Result<&'static variables::Variable, String> {
+        variable(vr).ok_or_else(|| format!("unknown value reference {vr}"))
+    }
+}
+
+impl fmi2::Model for Launcher {
+    const MODEL_IDENTIFIER: &'static str = MODEL_IDENTIFIER;
+
+    fn guid() -> &'static str {
+        &GUID
+    }
+
+    fn variable(vr: u32) -> Option<VarInfo> {
+        variable(vr).map(|v| v.info())
+    }
+
+    fn new() -> Self {
+        Self {
+            params: Params::default(),
+            inputs: Inputs::default(),
+            sim: None,
+            cache: None,
+        }
+    }
+
+    fn get_real(&mut self, vr: u32) -> Result<f64, String> {
+        match Self::var(vr)?.access {
+            Access::Param(get, _) => Ok(get(&self.params)),
+            Access::Input(get, _) => Ok(get(&self.inputs)),
+            Access::Real(get) => Ok(get(self.outputs()?)),
+            Access::Integer(_) => Err(format!("value reference {vr} is not a Real")),
+        }
+    }
+
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
+        let v = Self::var(vr)?;
+        match v.access {
+            Access::Param(_, set) => {
+                if let Some(range) = v.range {
+                    if !range.contains(value) {
+                        return Err(format!(
+                            "parameter {} = {value} is outside its range {range}",
+                            v.name
+                        ));
+                    }
+                }
+                set(&mut self.params, value);
+            }
+            Access::Input(_, set) => {
+                set(&mut self.inputs, value);
+                if let Some(sim) = &mut self.sim {
+                    sim.set_inputs(self.inputs);
+                }
+            }
+            _ => return Err(format!("{} cannot be set", v.name)),
+        }
+        self.cache = None;
+        Ok(())
+    }
+
+    fn get_integer(&mut self, vr: u32) -> Result<i32, String> {
+        match Self::var(vr)?.access {
+            Access::Integer(get) => Ok(get(self.outputs()?)),
+            _ => Err(format!("value reference {vr} is not an Integer")),
+        }
+    }
+
+    fn set_integer(&mut self, vr: u32, _value: i32) -> Result<(), String> {
+        Err(format!("{} cannot be set", Self::var(vr)?.name))
+    }
+
+    fn exit_initialization(&mut self, experiment: &Experiment) -> Result<(), String> {
+        let rtol = experiment.tolerance.unwrap_or(DEFAULT_TOLERANCE);
+        let mut sim =
+            Simulator::new(self.params, rtol, experiment.start).map_err(|e| e.to_string())?;
+        sim.set_inputs(self.inputs);
+        self.sim = Some(sim);
+        self.cache = None;
+        Ok(())
+    }
+
+    fn do_step(&mut self, _from: f64, to: f64, log: &dyn EventLog) -> Result<(), String> {
+        let sim = self.sim.as_mut().ok_or("not initialized")?;
+        let before = sim.phase();
+        self.cache = None;
+        sim.advance_to(to).map_err(|e| e.to_string())?;
+        if before == Phase::Held && sim.phase() != Phase::Held {
+            if let Some(t) = sim.release_time() {
+                log.event(format_args!(
+                    "missile released from its stop at t = {t:.9} s"
+                ));
+            }
+        }
+        if before != Phase::Exited && sim.phase() == Phase::Exited {
+            if let Some(e) = sim.exit() {
+                log.event(format_args!(
+                    "missile left the tube at t = {:.9} s with {:.4} m/s",
+                    e.time, e.speed
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    fn serialize(&self) -> Vec<u8> {
+        postcard::to_allocvec(self).unwrap_or_default()
+    }
+
+    fn deserialize(bytes: &[u8]) -> Result<Self, String> {
+        let l: Launcher =
+            postcard::from_bytes(bytes).map_err(|e| format!("model state unreadable: {e}"))?;
+        if let Some(sim) = &l.sim {
+            sim.check()
+                .map_err(|e| format!("model state rejected: {e}"))?;
+        }
+        if !l.inputs.is_finite() {
+            return Err("model state rejected: non-finite inputs".into());
+        }
+        Ok(l)
+    }
+}
+
+fmi2::export_fmi2!(crate::fmu::Launcher);
