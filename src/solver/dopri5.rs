@@ -139,7 +139,7 @@ impl<const N: usize> Dopri5<N> {
             d1 += (self.f[i] / w).powi(2);
         }
         let (d0, d1) = ((d0 / N as f64).sqrt(), (d1 / N as f64).sqrt());
-        let h0 = if d0 < 1e-10 || d1 < 1e-10 {
+        let h0 = if d0 < 1e-5 || d1 < 1e-5 {
             1e-6
         } else {
             0.01 * d0 / d1
