@@ -10,6 +10,8 @@ echo "== cargo clippy --all-targets -- -D warnings"
 cargo clippy --workspace --all-targets -- -D warnings
 echo "== cargo test"
 cargo test --workspace --release
+echo "== cargo test --features fault-injection (the FMI boundary under faults)"
+cargo test --release --features fault-injection --test fmi_boundary
 
 echo "== tools: xmllint and the Python environment"
 if ! command -v xmllint >/dev/null 2>&1; then

@@ -435,7 +435,7 @@ pub unsafe fn do_step<M: Model>(
     _no_set_prior: fmi2Boolean,
 ) -> fmi2Status {
     // SAFETY: forwarded FMI contract for c.
-    unsafe { with::<M>(c, &Call::DO_STEP, |inst| ok(inst.do_step(t, h))) }
+    unsafe { with::<M>(c, &Call::DO_STEP, |inst| inst.do_step(t, h)) }
 }
 
 /// A status getter: `kind` must be the one this getter answers, else fmi2Discard.

@@ -3,9 +3,9 @@
 
 use model_description::{Causality, Initial, Variability};
 
-use crate::logging::{Logger, LOG_CALLS, LOG_ERROR, LOG_EVENTS};
+use crate::logging::{Logger, LOG_CALLS, LOG_DISCARD, LOG_ERROR, LOG_EVENTS};
 use crate::machine::{Call, State};
-use crate::model::{EventLog, Experiment, Model, VarInfo, VarKind};
+use crate::model::{EventLog, Experiment, Model, StepError, VarInfo, VarKind};
 use crate::types::fmi2Status;
 
 pub type Result<T> = std::result::Result<T, String>;
@@ -241,7 +241,7 @@ impl<M: Model> Instance<M> {
         Err("this model has no String variables".into())
     }
 
-    pub fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<fmi2Status> {
         if !t.is_finite() {
             return Err(format!("currentCommunicationPoint {t} is not finite"));
         }
@@ -265,9 +265,19 @@ impl<M: Model> Instance<M> {
         match self.model.do_step(self.time, end, &events) {
             Ok(()) => {
                 self.time = end;
-                Ok(())
+                Ok(fmi2Status::fmi2OK)
             }
-            Err(e) => Err(format!("step from {t} to {end} failed: {e}")),
+            Err(StepError::Discard { reached, reason }) => {
+                self.time = reached;
+                self.state = State::StepFailed;
+                self.logger.log(
+                    fmi2Status::fmi2Discard,
+                    LOG_DISCARD,
+                    &format!("fmi2DoStep: step from {t} to {end} stopped at {reached}: {reason}"),
+                );
+                Ok(fmi2Status::fmi2Discard)
+            }
+            Err(StepError::Error(e)) => Err(format!("step from {t} to {end} failed: {e}")),
         }
     }
 

@@ -5,6 +5,7 @@
 
 mod export;
 pub mod ffi;
+pub mod import;
 mod instance;
 mod logging;
 mod machine;
@@ -15,7 +16,7 @@ pub mod types;
 pub use instance::Instance;
 pub use logging::{Logger, LOG_CATEGORIES};
 pub use machine::{Call, State, StateSet, CALLS};
-pub use model::{EventLog, Experiment, Model, VarInfo, VarKind};
+pub use model::{EventLog, Experiment, Model, StepError, VarInfo, VarKind};
 pub use snapshot::{decode, encode, Snapshot};
 
 pub use model_description::{Causality, Initial, Variability};

@@ -14,6 +14,10 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logCalls", "Every call of the FMI API that succeeds"),
     ("logStatusWarning", "Calls that return fmi2Warning"),
     (
+        "logStatusDiscard",
+        "Steps that return fmi2Discard, with the reason",
+    ),
+    (
         "logStatusError",
         "Calls that return fmi2Error, with the reason",
     ),
@@ -22,8 +26,9 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
 pub const LOG_EVENTS: usize = 0;
 pub const LOG_CALLS: usize = 1;
 pub const LOG_WARNING: usize = 2;
-pub const LOG_ERROR: usize = 3;
-pub const LOG_FATAL: usize = 4;
+pub const LOG_DISCARD: usize = 3;
+pub const LOG_ERROR: usize = 4;
+pub const LOG_FATAL: usize = 5;
 
 /// The importer's callbacks and this instance's name and enabled categories.
 pub struct Logger {
@@ -49,7 +54,7 @@ impl Logger {
         self.enabled = if on {
             (1 << LOG_CATEGORIES.len()) - 1
         } else {
-            (1 << LOG_WARNING) | (1 << LOG_ERROR) | (1 << LOG_FATAL)
+            (1 << LOG_WARNING) | (1 << LOG_DISCARD) | (1 << LOG_ERROR) | (1 << LOG_FATAL)
         };
     }
 

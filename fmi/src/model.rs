@@ -41,6 +41,22 @@ impl Default for Experiment {
     }
 }
 
+/// Why a step did not reach its end.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepError {
+    /// The step stopped early at `reached` (fmi2Discard; the slave enters stepFailed and
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime) gives `reached`).
+    Discard { reached: f64, reason: String },
+    /// The instance cannot go on (fmi2Error).
+    Error(String),
+}
+
+impl From<String> for StepError {
+    fn from(s: String) -> Self {
+        StepError::Error(s)
+    }
+}
+
 /// Where a model reports what happened during a step (category logEvents). The message is
 /// only formatted when the category is enabled.
 pub trait EventLog {
@@ -73,7 +89,7 @@ pub trait Model: Clone + 'static {
     /// Leaves initialization mode: validates the parameters and prepares the integration.
     fn exit_initialization(&mut self, experiment: &Experiment) -> Result<(), String>;
     /// Integrates from `from` (where the last step ended) to exactly `to`.
-    fn do_step(&mut self, from: f64, to: f64, log: &dyn EventLog) -> Result<(), String>;
+    fn do_step(&mut self, from: f64, to: f64, log: &dyn EventLog) -> Result<(), StepError>;
 
     /// The model's whole state as bytes, by value.
     fn serialize(&self) -> Vec<u8>;

@@ -15,7 +15,7 @@ pub fn model_description(generated: &str) -> FmiModelDescription {
     FmiModelDescription {
         fmi_version: "2.0".into(),
         model_name: MODEL_IDENTIFIER.into(),
-        guid: super::variables::GUID.clone(),
+        guid: super::variables::GUID.to_string(),
         description: Some(
             "First launch stage of a short-range air-defence missile from a stand (RBS-70 class): \
              stand on two leg spring-dampers, sight/tube on a torsion hinge, variable-mass missile \

@@ -4,7 +4,7 @@
 pub mod description;
 pub mod variables;
 
-use fmi2::{EventLog, Experiment, VarInfo};
+use fmi2::{EventLog, Experiment, StepError, VarInfo};
 use serde::{Deserialize, Serialize};
 
 use crate::model::{Inputs, Outputs, Params, Phase};
@@ -53,7 +53,7 @@ impl fmi2::Model for Launcher {
     const MODEL_IDENTIFIER: &'static str = MODEL_IDENTIFIER;
 
     fn guid() -> &'static str {
-        &GUID
+        GUID
     }
 
     fn variable(vr: u32) -> Option<VarInfo> {
@@ -116,7 +116,11 @@ impl fmi2::Model for Launcher {
     }
 
     fn exit_initialization(&mut self, experiment: &Experiment) -> Result<(), String> {
-        let rtol = experiment.tolerance.unwrap_or(DEFAULT_TOLERANCE);
+        // Tolerances below what doubles resolve would only make the solver crawl.
+        let rtol = experiment
+            .tolerance
+            .unwrap_or(DEFAULT_TOLERANCE)
+            .clamp(1e-14, 0.1);
         let mut sim =
             Simulator::new(self.params, rtol, experiment.start).map_err(|e| e.to_string())?;
         sim.set_inputs(self.inputs);
@@ -125,11 +129,16 @@ impl fmi2::Model for Launcher {
         Ok(())
     }
 
-    fn do_step(&mut self, _from: f64, to: f64, log: &dyn EventLog) -> Result<(), String> {
-        let sim = self.sim.as_mut().ok_or("not initialized")?;
+    fn do_step(&mut self, _from: f64, to: f64, log: &dyn EventLog) -> Result<(), StepError> {
+        let sim = self.sim.as_mut().ok_or("not initialized".to_string())?;
         let before = sim.phase();
         self.cache = None;
-        sim.advance_to(to).map_err(|e| e.to_string())?;
+        #[cfg(feature = "fault-injection")]
+        faults::apply(sim);
+        sim.advance_to(to).map_err(|e| StepError::Discard {
+            reached: sim.time(),
+            reason: e.to_string(),
+        })?;
         if before == Phase::Held && sim.phase() != Phase::Held {
             if let Some(t) = sim.release_time() {
                 log.event(format_args!(
@@ -167,3 +176,41 @@ impl fmi2::Model for Launcher {
 }
 
 fmi2::export_fmi2!(crate::fmu::Launcher);
+
+/// Faults on demand for the tests of the FMI boundary (cargo feature `fault-injection`).
+#[cfg(feature = "fault-injection")]
+pub mod faults {
+    use std::cell::Cell;
+
+    use crate::simulation::Simulator;
+
+    /// No fault.
+    pub const NONE: u8 = 0;
+    /// The next step panics inside the model.
+    pub const PANIC: u8 = 1;
+    /// The next step meets a non-finite right-hand side (a NaN ground rate inside the solver).
+    pub const NON_FINITE: u8 = 2;
+
+    thread_local! {
+        static FAULT: Cell<u8> = const { Cell::new(NONE) };
+    }
+
+    /// Arms a fault for the next fmi2DoStep made on this thread.
+    pub fn inject(fault: u8) {
+        FAULT.with(|f| f.set(fault));
+    }
+
+    pub(super) fn apply(sim: &mut Simulator) {
+        match FAULT.with(|f| f.replace(NONE)) {
+            PANIC => panic!("injected fault: model panic at t = {}", sim.time()),
+            NON_FINITE => {
+                let inputs = crate::model::Inputs {
+                    v1: f64::NAN,
+                    ..*sim.inputs()
+                };
+                sim.set_inputs(inputs);
+            }
+            _ => {}
+        }
+    }
+}

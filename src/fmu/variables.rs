@@ -1,11 +1,9 @@
 //! The variable table of the FMU: written once, here. Value references are positions in it;
 //! the model description, the GUID and the Get/Set dispatch all read it.
 
-use std::sync::LazyLock;
-
 use fmi2::{Causality, Initial, VarInfo, VarKind, Variability};
 
-use crate::model::{Inputs, Outputs, Params, Range, PARAMS};
+use crate::model::{Inputs, Outputs, ParamSpec, Params, Range, PARAMS};
 
 /// How a variable's value is reached.
 #[derive(Clone, Copy)]
@@ -308,9 +306,8 @@ const OUTPUTS: &[Variable] = &[
     ),
 ];
 
-/// Every variable, in value-reference order: parameters, inputs, outputs.
-pub static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
-    let params = PARAMS.iter().map(|p| Variable {
+const fn parameter(p: &ParamSpec) -> Variable {
+    Variable {
         name: p.name,
         causality: Causality::Parameter,
         variability: Variability::Fixed,
@@ -320,12 +317,28 @@ pub static VARIABLES: LazyLock<Vec<Variable>> = LazyLock::new(|| {
         range: Some(p.range),
         feedthrough: &[],
         access: Access::Param(p.get, p.set),
-    });
-    params
-        .chain(INPUTS.iter().copied())
-        .chain(OUTPUTS.iter().copied())
-        .collect()
-});
+    }
+}
+
+const COUNT: usize = PARAMS.len() + INPUTS.len() + OUTPUTS.len();
+
+/// Every variable, in value-reference order: parameters, inputs, outputs. Built at compile
+/// time (no heap: nothing is left behind when the library is unloaded).
+pub static VARIABLES: [Variable; COUNT] = {
+    let mut all = [parameter(&PARAMS[0]); COUNT];
+    let mut i = 0;
+    while i < COUNT {
+        all[i] = if i < PARAMS.len() {
+            parameter(&PARAMS[i])
+        } else if i < PARAMS.len() + INPUTS.len() {
+            INPUTS[i - PARAMS.len()]
+        } else {
+            OUTPUTS[i - PARAMS.len() - INPUTS.len()]
+        };
+        i += 1;
+    }
+    all
+};
 
 pub fn variable(vr: u32) -> Option<&'static Variable> {
     VARIABLES.get(vr as usize)
@@ -339,32 +352,67 @@ pub fn value_reference(name: &str) -> Option<u32> {
         .map(|i| i as u32)
 }
 
-/// A GUID derived from everything in the table that an importer relies on: names,
-/// references, types, causalities, variabilities and units.
-pub static GUID: LazyLock<String> = LazyLock::new(|| {
-    let mut text = String::from(super::MODEL_IDENTIFIER);
-    for (vr, v) in VARIABLES.iter().enumerate() {
-        text += &format!(
-            "\n{}|{vr}|{:?}|{:?}|{:?}|{}",
-            v.name,
-            v.kind(),
-            v.causality,
-            v.variability,
-            v.unit
-        );
+const fn fnv(mut h: u64, bytes: &[u8]) -> u64 {
+    let mut i = 0;
+    while i < bytes.len() {
+        h = (h ^ bytes[i] as u64).wrapping_mul(0x0000_0100_0000_01b3);
+        i += 1;
     }
-    let fnv = |seed: u64| {
-        text.bytes().fold(seed, |h, b| {
-            (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
-        })
-    };
-    let (a, b) = (fnv(0xcbf2_9ce4_8422_2325), fnv(0x8422_2325_cbf2_9ce4));
-    format!(
-        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
-        a >> 32,
-        (a >> 16) & 0xffff,
-        a & 0xffff,
-        b >> 48,
-        b & 0xffff_ffff_ffff
-    )
-});
+    h
+}
+
+/// FNV-1a over everything in the table an importer relies on: names, references, types,
+/// causalities, variabilities and units, with separators.
+const fn table_hash(seed: u64) -> u64 {
+    let mut h = fnv(seed, super::MODEL_IDENTIFIER.as_bytes());
+    let mut i = 0;
+    while i < COUNT {
+        let v = &VARIABLES[i];
+        h = fnv(h, b"\n");
+        h = fnv(h, v.name.as_bytes());
+        h = fnv(h, &(i as u32).to_le_bytes());
+        h = fnv(
+            h,
+            if matches!(v.access, Access::Integer(_)) {
+                b"Integer"
+            } else {
+                b"Real"
+            },
+        );
+        h = fnv(h, v.causality.as_str().as_bytes());
+        h = fnv(h, v.variability.as_str().as_bytes());
+        h = fnv(h, b"|");
+        h = fnv(h, v.unit.as_bytes());
+        i += 1;
+    }
+    h
+}
+
+const GUID_BYTES: [u8; 38] = {
+    let a = table_hash(0xcbf2_9ce4_8422_2325);
+    let b = table_hash(0x8422_2325_cbf2_9ce4);
+    let hex = b"0123456789abcdef";
+    let mut out = [b'-'; 38];
+    out[0] = b'{';
+    out[37] = b'}';
+    // 32 hex digits of a then b, with dashes after 8, 12, 16 and 20 digits.
+    let mut digit = 0;
+    let mut pos = 1;
+    while digit < 32 {
+        if digit == 8 || digit == 12 || digit == 16 || digit == 20 {
+            pos += 1;
+        }
+        let word = if digit < 16 { a } else { b };
+        let nibble = (word >> (60 - 4 * (digit % 16))) & 0xf;
+        out[pos] = hex[nibble as usize];
+        digit += 1;
+        pos += 1;
+    }
+    out
+};
+
+/// The GUID: a hash of the variable table, fixed at compile time.
+pub static GUID: &str = match std::str::from_utf8(&GUID_BYTES) {
+    Ok(s) => s,
+    Err(_) => panic!("GUID is ASCII"),
+};

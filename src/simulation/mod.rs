@@ -147,6 +147,10 @@ impl Simulator {
         if !finite {
             return Err("non-finite time or state".into());
         }
+        let tol = self.solver.tolerances();
+        if !(tol.rtol >= 1e-14 && tol.rtol <= 0.1 && tol.atol > 0.0 && tol.atol.is_finite()) {
+            return Err(format!("solver tolerances out of range: {tol:?}"));
+        }
         Ok(())
     }
 
@@ -211,7 +215,16 @@ impl Simulator {
                 inputs: &self.inputs,
                 end,
             };
-            let outcome = self.solver.integrate(&seg, stop)?;
+            let outcome = match self.solver.integrate(&seg, stop) {
+                Ok(o) => o,
+                Err(e) => {
+                    // Keep the last accepted point, from which a restart is possible.
+                    self.t = self.solver.t();
+                    self.x = *self.solver.y();
+                    self.needs_restart = true;
+                    return Err(e);
+                }
+            };
             self.t = self.solver.t();
             self.x = *self.solver.y();
             match outcome {

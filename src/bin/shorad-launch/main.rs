@@ -2,7 +2,6 @@
 //! through the packaged FMU's own C API, print its summary next to the paper's figures, and
 //! write every output to a CSV.
 
-mod capi;
 mod package;
 
 use std::io::Write;
@@ -54,9 +53,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("packaged {}", fmu_path.display());
 
     let binary = unpack_binary(&fmu_path, &out.join("unpacked"))?;
-    let lib = capi::Library::load(&binary)?;
-    let guid = shorad_launch::fmu::variables::GUID.as_str();
-    let mut fmu = capi::Instance::new(&lib, "default-launch", guid)?;
+    let lib = fmi2::import::Library::load(&binary)?;
+    let guid = shorad_launch::fmu::variables::GUID;
+    let mut fmu = fmi2::import::Instance::new(&lib, "default-launch", guid)?;
     let (rtol, dt, stop) = (1e-10, 1e-4, 3.0);
     fmu.initialize(rtol, stop)?;
 

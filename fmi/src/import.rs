@@ -1,9 +1,12 @@
-//! A minimal FMI 2.0 Co-Simulation importer over dlopen: loads the packaged binary and
-//! drives it through its exported C functions only.
+//! A minimal FMI 2.0 Co-Simulation importer over dlopen: loads an FMU's binary and drives
+//! it through its exported C functions only (used by the main job, benchmarks and the
+//! memory-check driver).
 
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 
-use fmi2::types::{fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2Status};
+use crate::types::{
+    fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2FMUstate, fmi2Status,
+};
 
 type Instantiate = unsafe extern "C" fn(
     *const c_char,
@@ -19,6 +22,11 @@ type Setup = unsafe extern "C" fn(fmi2Component, c_int, f64, f64, c_int, f64) ->
 type Simple = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
 type GetReal = unsafe extern "C" fn(fmi2Component, *const c_uint, usize, *mut f64) -> fmi2Status;
 type DoStep = unsafe extern "C" fn(fmi2Component, f64, f64, c_int) -> fmi2Status;
+type SetReal = unsafe extern "C" fn(fmi2Component, *const c_uint, usize, *const f64) -> fmi2Status;
+type GetState = unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status;
+type StateSize = unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> fmi2Status;
+type Serialize =
+    unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut c_char, usize) -> fmi2Status;
 
 /// The logger given to the FMU. This FMU always calls its logger as
 /// `logger(env, name, status, category, "%s", message)`, so a function with exactly these
@@ -58,7 +66,12 @@ pub struct Library {
     exit_init: Simple,
     terminate: Simple,
     get_real: GetReal,
+    set_real: SetReal,
     do_step: DoStep,
+    get_state: GetState,
+    free_state: GetState,
+    state_size: StateSize,
+    serialize: Serialize,
 }
 
 fn symbol(handle: *mut c_void, name: &str) -> Result<*mut c_void, String> {
@@ -119,6 +132,26 @@ impl Library {
                     "fmi2GetReal",
                 )?),
                 do_step: std::mem::transmute::<*mut c_void, DoStep>(symbol(handle, "fmi2DoStep")?),
+                set_real: std::mem::transmute::<*mut c_void, SetReal>(symbol(
+                    handle,
+                    "fmi2SetReal",
+                )?),
+                get_state: std::mem::transmute::<*mut c_void, GetState>(symbol(
+                    handle,
+                    "fmi2GetFMUstate",
+                )?),
+                free_state: std::mem::transmute::<*mut c_void, GetState>(symbol(
+                    handle,
+                    "fmi2FreeFMUstate",
+                )?),
+                state_size: std::mem::transmute::<*mut c_void, StateSize>(symbol(
+                    handle,
+                    "fmi2SerializedFMUstateSize",
+                )?),
+                serialize: std::mem::transmute::<*mut c_void, Serialize>(symbol(
+                    handle,
+                    "fmi2SerializeFMUstate",
+                )?),
             })
         }
     }
@@ -197,6 +230,41 @@ impl<'a> Instance<'a> {
             return Err("fmi2Instantiate returned NULL".into());
         }
         Ok(Self { lib, c, time: 0.0 })
+    }
+
+    pub fn set_real(&mut self, vr: &[u32], v: &[f64]) -> Result<(), String> {
+        assert_eq!(vr.len(), v.len());
+        // SAFETY: live instance; both arrays hold vr.len() elements.
+        check(
+            unsafe { (self.lib.set_real)(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) },
+            "fmi2SetReal",
+        )
+    }
+
+    /// The instance's state, serialized (fmi2GetFMUstate, then the serialization pair).
+    pub fn serialize_state(&mut self) -> Result<Vec<u8>, String> {
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: live instance; `state` is a writable slot, freed below.
+        unsafe {
+            check((self.lib.get_state)(self.c, &mut state), "fmi2GetFMUstate")?;
+            let mut size = 0usize;
+            let r = check(
+                (self.lib.state_size)(self.c, state, &mut size),
+                "fmi2SerializedFMUstateSize",
+            );
+            let mut bytes = vec![0u8; size];
+            let r = r.and_then(|()| {
+                check(
+                    (self.lib.serialize)(self.c, state, bytes.as_mut_ptr() as *mut c_char, size),
+                    "fmi2SerializeFMUstate",
+                )
+            });
+            check(
+                (self.lib.free_state)(self.c, &mut state),
+                "fmi2FreeFMUstate",
+            )?;
+            r.map(|()| bytes)
+        }
     }
 
     pub fn get_real(&mut self, vr: &[u32], v: &mut [f64]) -> Result<(), String> {
