@@ -6,13 +6,13 @@ mod api;
 use std::ffi::{c_char, CString};
 
 use api::*;
-use fmi2::{Call, State, CALLS};
+use fmi2::{Call, Interface, State, CALLS};
 use fmi2Status::*;
 use shorad_launch::fmu::faults;
 
-/// Brings a fresh instance into `state`.
-fn instance_in(log: &Log, state: State) -> fmi2Component {
-    let c = log.instantiate("table");
+/// Brings a fresh instance of `interface` into `state`.
+fn instance_in(log: &Log, interface: Interface, state: State) -> fmi2Component {
+    let c = log.instantiate_as("table", interface as i32);
     assert!(!c.is_null());
     if state == State::Instantiated {
         return c;
@@ -23,9 +23,21 @@ fn instance_in(log: &Log, state: State) -> fmi2Component {
         return c;
     }
     assert_eq!(exit_init(c), fmi2OK);
-    assert_eq!(do_step(c, 0.0, 0.01), fmi2OK);
+    match interface {
+        Interface::CoSimulation => assert_eq!(do_step(c, 0.0, 0.01), fmi2OK),
+        Interface::ModelExchange => {
+            let mut info = fmi2EventInfo::default();
+            // SAFETY: c is live, info writable.
+            unsafe {
+                assert_eq!(ffi::new_discrete_states::<L>(c, &mut info), fmi2OK);
+                if state == State::ContinuousTimeMode {
+                    assert_eq!(ffi::enter_continuous_time_mode::<L>(c), fmi2OK);
+                }
+            }
+        }
+    }
     match state {
-        State::StepComplete => {}
+        State::StepComplete | State::EventMode | State::ContinuousTimeMode => {}
         State::StepFailed => {
             faults::inject(faults::NON_FINITE);
             assert_eq!(do_step(c, 0.01, 0.01), fmi2Discard);
@@ -39,17 +51,20 @@ fn instance_in(log: &Log, state: State) -> fmi2Component {
 }
 
 /// Makes `call` on `c` with arguments that are valid for it.
-fn make(call: &Call, c: fmi2Component, log: &Log) -> fmi2Status {
+fn make(call: &Call, c: fmi2Component, interface: Interface, log: &Log) -> fmi2Status {
     let real = [vr("ground.y1")];
     let int = [vr("missile.phase")];
+    let unknown = [vr("stand.a")];
     let mut r = [0.0];
     let mut i = [0i32];
     let mut b = [0i32];
+    let mut x = [0.0; 8];
+    let mut z = [0.0; 2];
     let mut s: [fmi2String; 1] = [std::ptr::null()];
     let null_vr: *const u32 = std::ptr::null();
     let cat = [c"logEvents".as_ptr()];
-    // A valid FMU state of another instance, made in stepComplete.
-    let other = log.instantiate("other");
+    // A valid FMU state of another instance of the same interface, after initialization.
+    let other = log.instantiate_as("other", interface as i32);
     setup(other, None);
     enter_init(other);
     exit_init(other);
@@ -109,6 +124,15 @@ fn make(call: &Call, c: fmi2Component, log: &Log) -> fmi2Status {
                 }
                 r
             }
+            "fmi2GetDirectionalDerivative" => ffi::get_directional_derivative::<L>(
+                c,
+                unknown.as_ptr(),
+                1,
+                real.as_ptr(),
+                1,
+                [1.0].as_ptr(),
+                r.as_mut_ptr(),
+            ),
             "fmi2DoStep" => ffi::do_step::<L>(c, 0.01, 0.01, 1),
             "fmi2GetRealStatus" => {
                 ffi::get_real_status::<L>(c, fmi2LastSuccessfulTime, r.as_mut_ptr())
@@ -126,7 +150,25 @@ fn make(call: &Call, c: fmi2Component, log: &Log) -> fmi2Status {
             "fmi2GetStringStatus" => {
                 ffi::get_string_status::<L>(c, fmi2PendingStatus, s.as_mut_ptr())
             }
-            // Calls whose capability this FMU does not declare.
+            "fmi2EnterEventMode" => ffi::enter_event_mode::<L>(c),
+            "fmi2NewDiscreteStates" => {
+                let mut info = fmi2EventInfo::default();
+                ffi::new_discrete_states::<L>(c, &mut info)
+            }
+            "fmi2EnterContinuousTimeMode" => ffi::enter_continuous_time_mode::<L>(c),
+            "fmi2CompletedIntegratorStep" => {
+                let (mut e, mut t) = (0, 0);
+                ffi::completed_integrator_step::<L>(c, 1, &mut e, &mut t)
+            }
+            "fmi2SetTime" => ffi::set_time::<L>(c, 0.001),
+            "fmi2SetContinuousStates" => ffi::set_continuous_states::<L>(c, x.as_ptr(), 8),
+            "fmi2GetDerivatives" => ffi::get_derivatives::<L>(c, x.as_mut_ptr(), 8),
+            "fmi2GetEventIndicators" => ffi::get_event_indicators::<L>(c, z.as_mut_ptr(), 2),
+            "fmi2GetContinuousStates" => ffi::get_continuous_states::<L>(c, x.as_mut_ptr(), 8),
+            "fmi2GetNominalsOfContinuousStates" => {
+                ffi::get_nominals_of_continuous_states::<L>(c, x.as_mut_ptr(), 8)
+            }
+            // Capabilities this FMU does not declare: the exported functions forward here.
             name => ffi::unsupported::<L>(c, call, &format!("{name} is not provided")),
         }
     };
@@ -145,36 +187,25 @@ fn expected_legal(call: &Call) -> &'static [fmi2Status] {
     }
 }
 
-#[test]
-fn state_table_of_co_simulation() {
+fn state_table(interface: Interface, states: &[State]) -> (usize, usize, usize) {
     let log = Log::new();
-    let states = [
-        State::Instantiated,
-        State::InitializationMode,
-        State::StepComplete,
-        State::StepFailed,
-        State::Terminated,
-        State::Error,
-    ];
     let (mut cells, mut legal, mut illegal) = (0, 0, 0);
     for call in CALLS {
-        for &state in &states {
-            let c = instance_in(&log, state);
-            let status = make(call, c, &log);
+        for &state in states {
+            let c = instance_in(&log, interface, state);
+            let status = make(call, c, interface, &log);
             let messages = log.take();
-            let allowed = call.allowed.contains(state);
-            // The unsupported functions: never allowed.
-            if allowed && !call.name.contains("Directional") && !call.name.contains("Derivatives") {
+            if call.allowed(interface, state) {
                 assert!(
                     expected_legal(call).contains(&status),
-                    "{} in {state}: {status:?}, log {messages:?}",
+                    "{} in {state} ({interface:?}): {status:?}, log {messages:?}",
                     call.name
                 );
                 legal += 1;
             } else {
                 assert_eq!(
                     status, fmi2Error,
-                    "{} in {state} must be refused",
+                    "{} in {state} ({interface:?}) must be refused",
                     call.name
                 );
                 let m = messages
@@ -190,8 +221,38 @@ fn state_table_of_co_simulation() {
             free(c);
         }
     }
-    println!("state table: {cells} cells covered ({legal} legal calls succeeded, {illegal} illegal calls refused with a message), {} functions x {} states", CALLS.len(), states.len());
     assert_eq!(cells, CALLS.len() * states.len());
+    (cells, legal, illegal)
+}
+
+#[test]
+fn state_table_of_co_simulation() {
+    use State::*;
+    let states = [
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ];
+    let (cells, legal, illegal) = state_table(Interface::CoSimulation, &states);
+    println!("Co-Simulation state table: {cells} cells ({} functions x {} states): {legal} legal calls succeeded, {illegal} illegal calls refused with a message", CALLS.len(), states.len());
+}
+
+#[test]
+fn state_table_of_model_exchange() {
+    use State::*;
+    let states = [
+        Instantiated,
+        InitializationMode,
+        EventMode,
+        ContinuousTimeMode,
+        Terminated,
+        Error,
+    ];
+    let (cells, legal, illegal) = state_table(Interface::ModelExchange, &states);
+    println!("Model Exchange state table: {cells} cells ({} functions x {} states): {legal} legal calls succeeded, {illegal} illegal calls refused with a message", CALLS.len(), states.len());
 }
 
 #[test]
@@ -200,7 +261,12 @@ fn every_call_with_a_null_instance_is_an_error() {
     let log = Log::new();
     let mut count = 0;
     for call in CALLS {
-        assert_eq!(make(call, n, &log), fmi2Error, "{}", call.name);
+        assert_eq!(
+            make(call, n, Interface::CoSimulation, &log),
+            fmi2Error,
+            "{}",
+            call.name
+        );
         count += 1;
     }
     free(n); // a no-op
@@ -506,17 +572,9 @@ fn instantiate_refuses_wrong_guid_type_and_callbacks() {
         );
         assert!(c.is_null());
         assert!(log.last().contains("does not match"), "{}", log.last());
-        let c = ffi::instantiate::<L>(
-            name.as_ptr(),
-            fmi2ModelExchange,
-            good.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            0,
-            0,
-        );
+        let c = ffi::instantiate::<L>(name.as_ptr(), 7, good.as_ptr(), std::ptr::null(), &cb, 0, 0);
         assert!(c.is_null());
-        assert!(log.last().contains("Co-Simulation"), "{}", log.last());
+        assert!(log.last().contains("fmuType 7"), "{}", log.last());
         let c = ffi::instantiate::<L>(
             name.as_ptr(),
             fmi2CoSimulation,

@@ -2,8 +2,8 @@
 //! thin forward to the checked, guarded generic entry point in `ffi`.
 
 /// Exports the whole FMI 2.0 API (common, Co-Simulation and Model Exchange functions) for
-/// the model type given. Functions whose capability is not provided return fmi2Error and
-/// log why.
+/// the model type given. Functions whose capability is not provided (input/output
+/// derivatives, asynchronous steps) return fmi2Error and log why.
 #[macro_export]
 macro_rules! export_fmi2 {
     ($m:ty) => {
@@ -13,10 +13,6 @@ macro_rules! export_fmi2 {
             use $crate::Call;
             use std::ffi::c_int;
 
-            const NO_ME: &str =
-                "Model Exchange is not provided by this FMU (modelDescription has no ModelExchange element)";
-            const NO_DD: &str =
-                "directional derivatives are not provided (providesDirectionalDerivative=false)";
             const NO_DER: &str = "input and output derivatives are not supported (maxOutputDerivativeOrder=0, canInterpolateInputs=false)";
 
             #[no_mangle]
@@ -169,11 +165,11 @@ macro_rules! export_fmi2 {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-                c: fmi2Component, _u: *const fmi2ValueReference, _nu: usize,
-                _k: *const fmi2ValueReference, _nk: usize, _dk: *const fmi2Real, _du: *mut fmi2Real,
+                c: fmi2Component, u: *const fmi2ValueReference, nu: usize,
+                k: *const fmi2ValueReference, nk: usize, dk: *const fmi2Real, du: *mut fmi2Real,
             ) -> fmi2Status {
                 // SAFETY: forwarded.
-                unsafe { ffi::unsupported::<$m>(c, &Call::GET_DIRECTIONAL_DERIVATIVE, NO_DD) }
+                unsafe { ffi::get_directional_derivative::<$m>(c, u, nu, k, nk, dk, du) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
@@ -234,54 +230,54 @@ macro_rules! export_fmi2 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
                 // SAFETY: forwarded.
-                unsafe { ffi::unsupported::<$m>(c, &Call::ENTER_EVENT_MODE, NO_ME) }
+                unsafe { ffi::enter_event_mode::<$m>(c) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, _e: *mut fmi2EventInfo) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, e: *mut fmi2EventInfo) -> fmi2Status {
                 // SAFETY: forwarded.
-                unsafe { ffi::unsupported::<$m>(c, &Call::NEW_DISCRETE_STATES, NO_ME) }
+                unsafe { ffi::new_discrete_states::<$m>(c, e) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
                 // SAFETY: forwarded.
-                unsafe { ffi::unsupported::<$m>(c, &Call::ENTER_CONTINUOUS_TIME_MODE, NO_ME) }
+                unsafe { ffi::enter_continuous_time_mode::<$m>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
-                c: fmi2Component, _n: fmi2Boolean, _e: *mut fmi2Boolean, _t: *mut fmi2Boolean,
+                c: fmi2Component, n: fmi2Boolean, e: *mut fmi2Boolean, t: *mut fmi2Boolean,
             ) -> fmi2Status {
                 // SAFETY: forwarded.
-                unsafe { ffi::unsupported::<$m>(c, &Call::COMPLETED_INTEGRATOR_STEP, NO_ME) }
+                unsafe { ffi::completed_integrator_step::<$m>(c, n, e, t) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, _t: fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, t: fmi2Real) -> fmi2Status {
                 // SAFETY: forwarded.
-                unsafe { ffi::unsupported::<$m>(c, &Call::SET_TIME, NO_ME) }
+                unsafe { ffi::set_time::<$m>(c, t) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, _x: *const fmi2Real, _n: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, n: usize) -> fmi2Status {
                 // SAFETY: forwarded.
-                unsafe { ffi::unsupported::<$m>(c, &Call::SET_CONTINUOUS_STATES, NO_ME) }
+                unsafe { ffi::set_continuous_states::<$m>(c, x, n) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, x: *mut fmi2Real, n: usize) -> fmi2Status {
                 // SAFETY: forwarded.
-                unsafe { ffi::unsupported::<$m>(c, &Call::GET_DERIVATIVES, NO_ME) }
+                unsafe { ffi::get_derivatives::<$m>(c, x, n) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, x: *mut fmi2Real, n: usize) -> fmi2Status {
                 // SAFETY: forwarded.
-                unsafe { ffi::unsupported::<$m>(c, &Call::GET_EVENT_INDICATORS, NO_ME) }
+                unsafe { ffi::get_event_indicators::<$m>(c, x, n) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, n: usize) -> fmi2Status {
                 // SAFETY: forwarded.
-                unsafe { ffi::unsupported::<$m>(c, &Call::GET_CONTINUOUS_STATES, NO_ME) }
+                unsafe { ffi::get_continuous_states::<$m>(c, x, n) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x: *mut fmi2Real, n: usize) -> fmi2Status {
                 // SAFETY: forwarded.
-                unsafe { ffi::unsupported::<$m>(c, &Call::GET_NOMINALS_OF_CONTINUOUS_STATES, NO_ME) }
+                unsafe { ffi::get_nominals_of_continuous_states::<$m>(c, x, n) }
             }
         };
     };

@@ -4,14 +4,15 @@
 use model_description::{Causality, Initial, Variability};
 
 use crate::logging::{Logger, LOG_CALLS, LOG_DISCARD, LOG_ERROR, LOG_EVENTS};
-use crate::machine::{Call, State};
-use crate::model::{EventLog, Experiment, Model, StepError, VarInfo, VarKind};
+use crate::machine::{Call, Interface, State};
+use crate::model::{EventInfo, EventLog, Experiment, Model, StepError, VarInfo, VarKind};
 use crate::types::fmi2Status;
 
 pub type Result<T> = std::result::Result<T, String>;
 
 /// An instance of model M with its state machine.
 pub struct Instance<M: Model> {
+    pub(crate) interface: Interface,
     pub(crate) logger: Logger,
     pub(crate) state: State,
     pub(crate) experiment: Experiment,
@@ -31,8 +32,9 @@ impl EventLog for Events<'_> {
 }
 
 impl<M: Model> Instance<M> {
-    pub fn new(logger: Logger) -> Self {
+    pub fn new(interface: Interface, logger: Logger) -> Self {
         Self {
+            interface,
             logger,
             state: State::Instantiated,
             experiment: Experiment::default(),
@@ -53,12 +55,12 @@ impl<M: Model> Instance<M> {
 
     /// Refuses a call that the state machine does not allow now.
     pub fn check(&self, call: &Call) -> Result<()> {
-        if call.allowed.contains(self.state) {
+        if call.allowed(self.interface, self.state) {
             Ok(())
         } else {
             Err(format!(
-                "{} is not allowed in state {}",
-                call.name, self.state
+                "{} is not allowed in state {} ({:?})",
+                call.name, self.state, self.interface
             ))
         }
     }
@@ -127,7 +129,10 @@ impl<M: Model> Instance<M> {
 
     pub fn exit_initialization_mode(&mut self) -> Result<()> {
         self.model.exit_initialization(&self.experiment)?;
-        self.state = State::StepComplete;
+        self.state = match self.interface {
+            Interface::CoSimulation => State::StepComplete,
+            Interface::ModelExchange => State::EventMode,
+        };
         Ok(())
     }
 
@@ -161,6 +166,8 @@ impl<M: Model> Instance<M> {
         let input = v.causality == Causality::Input;
         let ok = v.variability != Variability::Constant
             && match self.state {
+                State::EventMode => input || v.variability == Variability::Tunable,
+                State::ContinuousTimeMode => input && v.variability == Variability::Continuous,
                 State::Instantiated => {
                     input || matches!(v.initial, Some(Initial::Exact | Initial::Approx))
                 }
@@ -281,20 +288,110 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    fn length(what: &str, n: usize, expected: usize) -> Result<()> {
+        if n == expected {
+            Ok(())
+        } else {
+            Err(format!("{what} = {n}, but this model has {expected}"))
+        }
+    }
+
+    pub fn set_time(&mut self, t: f64) -> Result<()> {
+        if !t.is_finite() {
+            return Err(format!("time {t} is not finite"));
+        }
+        self.time = t;
+        self.model.set_time(t)
+    }
+
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<()> {
+        Self::length("nx", x.len(), M::STATES)?;
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            return Err(format!("x[{i}] = {} is not finite", x[i]));
+        }
+        self.model.set_continuous_states(x)
+    }
+
+    pub fn continuous_states(&mut self, x: &mut [f64]) -> Result<()> {
+        Self::length("nx", x.len(), M::STATES)?;
+        self.model.continuous_states(x)
+    }
+
+    pub fn derivatives(&mut self, dx: &mut [f64]) -> Result<()> {
+        Self::length("nx", dx.len(), M::STATES)?;
+        self.model.derivatives(dx)
+    }
+
+    pub fn event_indicators(&mut self, z: &mut [f64]) -> Result<()> {
+        Self::length("ni", z.len(), M::EVENT_INDICATORS)?;
+        self.model.event_indicators(z)
+    }
+
+    pub fn nominals(&mut self, x: &mut [f64]) -> Result<()> {
+        Self::length("nx", x.len(), M::STATES)?;
+        self.model.nominals(x);
+        Ok(())
+    }
+
+    pub fn enter_event_mode(&mut self) -> Result<()> {
+        self.state = State::EventMode;
+        Ok(())
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> Result<()> {
+        self.state = State::ContinuousTimeMode;
+        Ok(())
+    }
+
+    pub fn new_discrete_states(&mut self) -> Result<EventInfo> {
+        let events = Events(&self.logger);
+        self.model.update_discrete_states(&events)
+    }
+
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Result<()> {
+        for vr in unknowns.iter().chain(knowns) {
+            M::variable(*vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
+        }
+        if let Some(i) = dv_known.iter().position(|v| !v.is_finite()) {
+            return Err(format!("dvKnown[{i}] = {} is not finite", dv_known[i]));
+        }
+        self.model
+            .directional_derivative(unknowns, knowns, dv_known, dv_unknown)
+    }
+
     pub fn last_successful_time(&self) -> f64 {
         self.time
     }
 
     /// A copy of the instance's state (for fmi2GetFMUstate).
     pub fn snapshot(&self) -> crate::Snapshot<M> {
-        crate::Snapshot::new(self.state, self.experiment, self.time, self.model.clone())
+        crate::Snapshot::new(
+            self.interface,
+            self.state,
+            self.experiment,
+            self.time,
+            self.model.clone(),
+        )
     }
 
     /// Restores a copy made by `snapshot`.
-    pub fn restore(&mut self, s: &crate::Snapshot<M>) {
+    pub fn restore(&mut self, s: &crate::Snapshot<M>) -> Result<()> {
+        if s.interface != self.interface {
+            return Err(format!(
+                "the FMU state was taken from a {:?} instance, this one is {:?}",
+                s.interface, self.interface
+            ));
+        }
         self.state = s.state;
         self.experiment = s.experiment;
         self.time = s.time;
         self.model = s.model.clone();
+        Ok(())
     }
 }

@@ -15,8 +15,8 @@ pub mod types;
 
 pub use instance::Instance;
 pub use logging::{Logger, LOG_CATEGORIES};
-pub use machine::{Call, State, StateSet, CALLS};
-pub use model::{EventLog, Experiment, Model, StepError, VarInfo, VarKind};
+pub use machine::{Call, Interface, State, StateSet, CALLS};
+pub use model::{EventInfo, EventLog, Experiment, Model, StepError, VarInfo, VarKind};
 pub use snapshot::{decode, encode, Snapshot};
 
 pub use model_description::{Causality, Initial, Variability};

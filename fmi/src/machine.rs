@@ -1,9 +1,10 @@
-//! The FMI 2.0 Co-Simulation state machine: states, and the states each function may be
-//! called in (FMI 2.0.4, section 4.2.4, the table of the slave's states).
+//! The FMI 2.0 state machines of Co-Simulation (FMI 2.0.4 §4.2.4) and Model Exchange
+//! (§3.2.3): states, and the states each function may be called in, per interface.
 
 use std::fmt;
 
-/// The states of a Co-Simulation slave (asynchronous stepping is not supported, so
+/// The states of an instance. stepComplete/stepFailed are Co-Simulation's, eventMode and
+/// continuousTimeMode Model Exchange's (asynchronous stepping is not supported, so
 /// stepInProgress and stepCanceled never occur).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum State {
@@ -14,10 +15,12 @@ pub enum State {
     Terminated = 4,
     Error = 5,
     Fatal = 6,
+    EventMode = 7,
+    ContinuousTimeMode = 8,
 }
 
 impl State {
-    pub const ALL: [State; 7] = [
+    pub const ALL: [State; 9] = [
         State::Instantiated,
         State::InitializationMode,
         State::StepComplete,
@@ -25,6 +28,8 @@ impl State {
         State::Terminated,
         State::Error,
         State::Fatal,
+        State::EventMode,
+        State::ContinuousTimeMode,
     ];
 
     pub fn from_u8(v: u8) -> Option<State> {
@@ -40,6 +45,8 @@ impl State {
             State::Terminated => "terminated",
             State::Error => "error",
             State::Fatal => "fatal",
+            State::EventMode => "eventMode",
+            State::ContinuousTimeMode => "continuousTimeMode",
         }
     }
 }
@@ -50,29 +57,36 @@ impl fmt::Display for State {
     }
 }
 
+/// Which interface an instance was made for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interface {
+    ModelExchange = 0,
+    CoSimulation = 1,
+}
+
 /// A set of states.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct StateSet(u8);
+pub struct StateSet(u16);
 
 impl StateSet {
     pub const fn of(states: &[State]) -> StateSet {
-        let mut bits = 0u8;
+        let mut bits = 0u16;
         let mut i = 0;
         while i < states.len() {
-            bits |= 1 << states[i] as u8;
+            bits |= 1 << states[i] as u16;
             i += 1;
         }
         StateSet(bits)
     }
     pub const NONE: StateSet = StateSet(0);
     pub fn contains(self, s: State) -> bool {
-        self.0 & (1 << s as u8) != 0
+        self.0 & (1 << s as u16) != 0
     }
 }
 
 use State::*;
 
-const ANY_LIVE: StateSet = StateSet::of(&[
+const CS_LIVE: StateSet = StateSet::of(&[
     Instantiated,
     InitializationMode,
     StepComplete,
@@ -80,70 +94,121 @@ const ANY_LIVE: StateSet = StateSet::of(&[
     Terminated,
     Error,
 ]);
-const READABLE: StateSet = StateSet::of(&[
+const ME_LIVE: StateSet = StateSet::of(&[
+    Instantiated,
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+]);
+const CS_READ: StateSet = StateSet::of(&[
     InitializationMode,
     StepComplete,
     StepFailed,
     Terminated,
     Error,
 ]);
-const WRITABLE: StateSet = StateSet::of(&[Instantiated, InitializationMode, StepComplete]);
-const STATUS: StateSet = StateSet::of(&[StepComplete, StepFailed, Terminated]);
+const ME_READ: StateSet = StateSet::of(&[
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+]);
+const CS_WRITE: StateSet = StateSet::of(&[Instantiated, InitializationMode, StepComplete]);
+const ME_WRITE: StateSet = StateSet::of(&[
+    Instantiated,
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+]);
+const CS_STATUS: StateSet = StateSet::of(&[StepComplete, StepFailed, Terminated]);
+const ONLY_INSTANTIATED: StateSet = StateSet::of(&[Instantiated]);
+const ONLY_INIT: StateSet = StateSet::of(&[InitializationMode]);
+const ME_RUNNING: StateSet = StateSet::of(&[EventMode, ContinuousTimeMode]);
+const ME_EVENT: StateSet = StateSet::of(&[EventMode]);
+const ME_CONTINUOUS: StateSet = StateSet::of(&[ContinuousTimeMode]);
+const ME_STATES_READ: StateSet = StateSet::of(&[
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+]);
+const ME_NOMINALS: StateSet = StateSet::of(&[
+    Instantiated,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+]);
+const N: StateSet = StateSet::NONE;
 
-/// A function of the API and the states it may be called in.
+/// A function of the API and the states it may be called in, per interface.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Call {
     pub name: &'static str,
-    pub allowed: StateSet,
+    pub cs: StateSet,
+    pub me: StateSet,
+}
+
+impl Call {
+    pub fn allowed(&self, interface: Interface, state: State) -> bool {
+        match interface {
+            Interface::CoSimulation => self.cs.contains(state),
+            Interface::ModelExchange => self.me.contains(state),
+        }
+    }
 }
 
 macro_rules! calls {
-    ($($id:ident = $name:literal in $set:expr;)*) => {
-        impl Call { $( pub const $id: Call = Call { name: $name, allowed: $set }; )* }
+    ($($id:ident = $name:literal: $cs:expr, $me:expr;)*) => {
+        impl Call { $( pub const $id: Call = Call { name: $name, cs: $cs, me: $me }; )* }
         /// Every function that takes an instance, for table-driven tests.
         pub const CALLS: &[Call] = &[ $( Call::$id, )* ];
     };
 }
 
 calls! {
-    SET_DEBUG_LOGGING = "fmi2SetDebugLogging" in ANY_LIVE;
-    SETUP_EXPERIMENT = "fmi2SetupExperiment" in StateSet::of(&[Instantiated]);
-    ENTER_INITIALIZATION_MODE = "fmi2EnterInitializationMode" in StateSet::of(&[Instantiated]);
-    EXIT_INITIALIZATION_MODE = "fmi2ExitInitializationMode" in StateSet::of(&[InitializationMode]);
-    TERMINATE = "fmi2Terminate" in StateSet::of(&[StepComplete, StepFailed]);
-    RESET = "fmi2Reset" in ANY_LIVE;
-    GET_REAL = "fmi2GetReal" in READABLE;
-    GET_INTEGER = "fmi2GetInteger" in READABLE;
-    GET_BOOLEAN = "fmi2GetBoolean" in READABLE;
-    GET_STRING = "fmi2GetString" in READABLE;
-    SET_REAL = "fmi2SetReal" in WRITABLE;
-    SET_INTEGER = "fmi2SetInteger" in WRITABLE;
-    SET_BOOLEAN = "fmi2SetBoolean" in WRITABLE;
-    SET_STRING = "fmi2SetString" in WRITABLE;
-    GET_FMU_STATE = "fmi2GetFMUstate" in ANY_LIVE;
-    SET_FMU_STATE = "fmi2SetFMUstate" in ANY_LIVE;
-    FREE_FMU_STATE = "fmi2FreeFMUstate" in ANY_LIVE;
-    SERIALIZED_FMU_STATE_SIZE = "fmi2SerializedFMUstateSize" in ANY_LIVE;
-    SERIALIZE_FMU_STATE = "fmi2SerializeFMUstate" in ANY_LIVE;
-    DESERIALIZE_FMU_STATE = "fmi2DeSerializeFMUstate" in ANY_LIVE;
-    GET_DIRECTIONAL_DERIVATIVE = "fmi2GetDirectionalDerivative" in READABLE;
-    SET_REAL_INPUT_DERIVATIVES = "fmi2SetRealInputDerivatives" in WRITABLE;
-    GET_REAL_OUTPUT_DERIVATIVES = "fmi2GetRealOutputDerivatives" in StateSet::of(&[StepComplete, StepFailed, Terminated, Error]);
-    DO_STEP = "fmi2DoStep" in StateSet::of(&[StepComplete]);
-    CANCEL_STEP = "fmi2CancelStep" in StateSet::NONE;
-    GET_STATUS = "fmi2GetStatus" in STATUS;
-    GET_REAL_STATUS = "fmi2GetRealStatus" in STATUS;
-    GET_INTEGER_STATUS = "fmi2GetIntegerStatus" in STATUS;
-    GET_BOOLEAN_STATUS = "fmi2GetBooleanStatus" in STATUS;
-    GET_STRING_STATUS = "fmi2GetStringStatus" in STATUS;
-    ENTER_EVENT_MODE = "fmi2EnterEventMode" in StateSet::NONE;
-    NEW_DISCRETE_STATES = "fmi2NewDiscreteStates" in StateSet::NONE;
-    ENTER_CONTINUOUS_TIME_MODE = "fmi2EnterContinuousTimeMode" in StateSet::NONE;
-    COMPLETED_INTEGRATOR_STEP = "fmi2CompletedIntegratorStep" in StateSet::NONE;
-    SET_TIME = "fmi2SetTime" in StateSet::NONE;
-    SET_CONTINUOUS_STATES = "fmi2SetContinuousStates" in StateSet::NONE;
-    GET_DERIVATIVES = "fmi2GetDerivatives" in StateSet::NONE;
-    GET_EVENT_INDICATORS = "fmi2GetEventIndicators" in StateSet::NONE;
-    GET_CONTINUOUS_STATES = "fmi2GetContinuousStates" in StateSet::NONE;
-    GET_NOMINALS_OF_CONTINUOUS_STATES = "fmi2GetNominalsOfContinuousStates" in StateSet::NONE;
+    SET_DEBUG_LOGGING = "fmi2SetDebugLogging": CS_LIVE, ME_LIVE;
+    SETUP_EXPERIMENT = "fmi2SetupExperiment": ONLY_INSTANTIATED, ONLY_INSTANTIATED;
+    ENTER_INITIALIZATION_MODE = "fmi2EnterInitializationMode": ONLY_INSTANTIATED, ONLY_INSTANTIATED;
+    EXIT_INITIALIZATION_MODE = "fmi2ExitInitializationMode": ONLY_INIT, ONLY_INIT;
+    TERMINATE = "fmi2Terminate": StateSet::of(&[StepComplete, StepFailed]), ME_RUNNING;
+    RESET = "fmi2Reset": CS_LIVE, ME_LIVE;
+    GET_REAL = "fmi2GetReal": CS_READ, ME_READ;
+    GET_INTEGER = "fmi2GetInteger": CS_READ, ME_READ;
+    GET_BOOLEAN = "fmi2GetBoolean": CS_READ, ME_READ;
+    GET_STRING = "fmi2GetString": CS_READ, ME_READ;
+    SET_REAL = "fmi2SetReal": CS_WRITE, ME_WRITE;
+    SET_INTEGER = "fmi2SetInteger": CS_WRITE, ME_WRITE;
+    SET_BOOLEAN = "fmi2SetBoolean": CS_WRITE, ME_WRITE;
+    SET_STRING = "fmi2SetString": CS_WRITE, ME_WRITE;
+    GET_FMU_STATE = "fmi2GetFMUstate": CS_LIVE, ME_LIVE;
+    SET_FMU_STATE = "fmi2SetFMUstate": CS_LIVE, ME_LIVE;
+    FREE_FMU_STATE = "fmi2FreeFMUstate": CS_LIVE, ME_LIVE;
+    SERIALIZED_FMU_STATE_SIZE = "fmi2SerializedFMUstateSize": CS_LIVE, ME_LIVE;
+    SERIALIZE_FMU_STATE = "fmi2SerializeFMUstate": CS_LIVE, ME_LIVE;
+    DESERIALIZE_FMU_STATE = "fmi2DeSerializeFMUstate": CS_LIVE, ME_LIVE;
+    GET_DIRECTIONAL_DERIVATIVE = "fmi2GetDirectionalDerivative": CS_READ, ME_READ;
+    SET_REAL_INPUT_DERIVATIVES = "fmi2SetRealInputDerivatives": N, N;
+    GET_REAL_OUTPUT_DERIVATIVES = "fmi2GetRealOutputDerivatives": N, N;
+    DO_STEP = "fmi2DoStep": StateSet::of(&[StepComplete]), N;
+    CANCEL_STEP = "fmi2CancelStep": N, N;
+    GET_STATUS = "fmi2GetStatus": CS_STATUS, N;
+    GET_REAL_STATUS = "fmi2GetRealStatus": CS_STATUS, N;
+    GET_INTEGER_STATUS = "fmi2GetIntegerStatus": CS_STATUS, N;
+    GET_BOOLEAN_STATUS = "fmi2GetBooleanStatus": CS_STATUS, N;
+    GET_STRING_STATUS = "fmi2GetStringStatus": CS_STATUS, N;
+    ENTER_EVENT_MODE = "fmi2EnterEventMode": N, ME_RUNNING;
+    NEW_DISCRETE_STATES = "fmi2NewDiscreteStates": N, ME_EVENT;
+    ENTER_CONTINUOUS_TIME_MODE = "fmi2EnterContinuousTimeMode": N, ME_EVENT;
+    COMPLETED_INTEGRATOR_STEP = "fmi2CompletedIntegratorStep": N, ME_CONTINUOUS;
+    SET_TIME = "fmi2SetTime": N, ME_RUNNING;
+    SET_CONTINUOUS_STATES = "fmi2SetContinuousStates": N, ME_CONTINUOUS;
+    GET_DERIVATIVES = "fmi2GetDerivatives": N, ME_STATES_READ;
+    GET_EVENT_INDICATORS = "fmi2GetEventIndicators": N, ME_STATES_READ;
+    GET_CONTINUOUS_STATES = "fmi2GetContinuousStates": N, ME_STATES_READ;
+    GET_NOMINALS_OF_CONTINUOUS_STATES = "fmi2GetNominalsOfContinuousStates": N, ME_NOMINALS;
 }

@@ -57,6 +57,16 @@ impl From<String> for StepError {
     }
 }
 
+/// What fmi2NewDiscreteStates reports (Model Exchange).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventInfo {
+    pub new_discrete_states_needed: bool,
+    pub terminate_simulation: bool,
+    pub nominals_changed: bool,
+    pub values_changed: bool,
+    pub next_event_time: Option<f64>,
+}
+
 /// Where a model reports what happened during a step (category logEvents). The message is
 /// only formatted when the category is enabled.
 pub trait EventLog {
@@ -87,9 +97,34 @@ pub trait Model: Clone + 'static {
     }
 
     /// Leaves initialization mode: validates the parameters and prepares the integration.
+    /// (Model Exchange then drives the model through the functions below; Co-Simulation
+    /// through `do_step`.)
     fn exit_initialization(&mut self, experiment: &Experiment) -> Result<(), String>;
     /// Integrates from `from` (where the last step ended) to exactly `to`.
     fn do_step(&mut self, from: f64, to: f64, log: &dyn EventLog) -> Result<(), StepError>;
+
+    /// Model Exchange: the numbers of continuous states and event indicators.
+    const STATES: usize;
+    const EVENT_INDICATORS: usize;
+    /// Whether the model provides Model Exchange.
+    const MODEL_EXCHANGE: bool;
+    fn set_time(&mut self, t: f64) -> Result<(), String>;
+    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), String>;
+    /// Called with finite values only.
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String>;
+    fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String>;
+    fn event_indicators(&mut self, z: &mut [f64]) -> Result<(), String>;
+    fn nominals(&self, x: &mut [f64]);
+    /// The event iteration of fmi2NewDiscreteStates at the current time.
+    fn update_discrete_states(&mut self, log: &dyn EventLog) -> Result<EventInfo, String>;
+    /// fmi2GetDirectionalDerivative: dv_unknown = J dv_known, J = ∂unknowns/∂knowns.
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Result<(), String>;
 
     /// The model's whole state as bytes, by value.
     fn serialize(&self) -> Vec<u8>;

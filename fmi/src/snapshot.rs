@@ -1,7 +1,7 @@
 //! FMU states: copies of an instance by value, and their serialized form with a checked
 //! header (magic, format version, GUID, length, checksum).
 
-use crate::machine::State;
+use crate::machine::{Interface, State};
 use crate::model::{Experiment, Model};
 
 const MAGIC: u64 = u64::from_le_bytes(*b"FMI2STAT");
@@ -12,6 +12,7 @@ const FORMAT_VERSION: u32 = 1;
 #[repr(C)]
 pub struct Snapshot<M: Model> {
     magic: u64,
+    pub interface: Interface,
     pub state: State,
     pub experiment: Experiment,
     pub time: f64,
@@ -19,9 +20,16 @@ pub struct Snapshot<M: Model> {
 }
 
 impl<M: Model> Snapshot<M> {
-    pub fn new(state: State, experiment: Experiment, time: f64, model: M) -> Self {
+    pub fn new(
+        interface: Interface,
+        state: State,
+        experiment: Experiment,
+        time: f64,
+        model: M,
+    ) -> Self {
         Self {
             magic: MAGIC,
+            interface,
             state,
             experiment,
             time,
@@ -65,6 +73,7 @@ pub fn encode<M: Model>(s: &Snapshot<M>) -> Vec<u8> {
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
     out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
     out.extend_from_slice(guid);
+    out.push(s.interface as u8);
     out.push(s.state as u8);
     put_f64(&mut out, s.time);
     put_opt(&mut out, s.experiment.tolerance);
@@ -143,6 +152,11 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Snapshot<M>, String> {
     {
         return Err("serialized state corrupted or truncated (checksum mismatch)".into());
     }
+    let interface = match r.array::<1>("interface")?[0] {
+        0 => Interface::ModelExchange,
+        1 => Interface::CoSimulation,
+        i => return Err(format!("serialized state corrupted: interface {i}")),
+    };
     let state_byte = r.array::<1>("state")?[0];
     let state = State::from_u8(state_byte)
         .ok_or_else(|| format!("serialized state corrupted: state {state_byte}"))?;
@@ -161,6 +175,7 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Snapshot<M>, String> {
     }
     let model = M::deserialize(payload)?;
     Ok(Snapshot::new(
+        interface,
         state,
         Experiment {
             tolerance,

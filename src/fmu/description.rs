@@ -2,11 +2,11 @@
 
 use model_description::{
     BaseUnit, Category, CoSimulation, DefaultExperiment, DisplayUnit, FmiModelDescription, Integer,
-    LogCategories, ModelStructure, ModelVariables, Real, ScalarVariable, Unit, UnitDefinitions,
-    Unknown, Unknowns, VariableKind,
+    LogCategories, ModelExchange, ModelStructure, ModelVariables, Real, ScalarVariable, Unit,
+    UnitDefinitions, Unknown, Unknowns, VariableKind,
 };
 
-use super::variables::{Access, VARIABLES};
+use super::variables::{Access, NOMINALS, STATES, VARIABLES};
 use super::{DEFAULT_TOLERANCE, MODEL_IDENTIFIER};
 use fmi2::Causality;
 
@@ -32,8 +32,17 @@ pub fn model_description(generated: &str) -> FmiModelDescription {
         )),
         generation_date_and_time: Some(generated.into()),
         variable_naming_convention: "structured".into(),
-        number_of_event_indicators: 0,
-        model_exchange: None,
+        number_of_event_indicators: crate::model::phase::EVENTS as u32,
+        model_exchange: Some(ModelExchange {
+            model_identifier: MODEL_IDENTIFIER.into(),
+            needs_execution_tool: false,
+            completed_integrator_step_not_needed: true,
+            can_be_instantiated_only_once_per_process: false,
+            can_not_use_memory_management_functions: true,
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            provides_directional_derivative: true,
+        }),
         co_simulation: Some(CoSimulation {
             model_identifier: MODEL_IDENTIFIER.into(),
             needs_execution_tool: false,
@@ -45,7 +54,7 @@ pub fn model_description(generated: &str) -> FmiModelDescription {
             can_not_use_memory_management_functions: true,
             can_get_and_set_fmu_state: true,
             can_serialize_fmu_state: true,
-            provides_directional_derivative: false,
+            provides_directional_derivative: true,
         }),
         unit_definitions: Some(units()),
         log_categories: Some(LogCategories {
@@ -89,7 +98,8 @@ fn scalar(vr: usize, v: &super::variables::Variable) -> ScalarVariable {
             min,
             max,
             start: v.start,
-            ..Real::default()
+            nominal: v.state.map(|i| NOMINALS[i]),
+            derivative: v.derivative_of.map(|i| index_of(STATES[i]) as u32),
         }),
     };
     ScalarVariable {
@@ -142,28 +152,56 @@ fn index_of(name: &str) -> usize {
         + 1
 }
 
+fn unknown(i: usize, v: &super::variables::Variable) -> Unknown {
+    let mut deps: Vec<usize> = v.depends.iter().map(|n| index_of(n)).collect();
+    deps.sort_unstable();
+    Unknown {
+        index: i + 1,
+        dependencies: Some(deps),
+        kind: Some("dependent"),
+    }
+}
+
 fn structure() -> ModelStructure {
     let outputs: Vec<Unknown> = VARIABLES
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
-        .map(|(i, v)| Unknown {
-            index: i + 1,
-            dependencies: Some(v.feedthrough.iter().map(|n| index_of(n)).collect()),
-            kind: Some("dependent"),
+        .map(|(i, v)| unknown(i, v))
+        .collect();
+    // In the order of the state vector.
+    let derivatives: Vec<Unknown> = (0..STATES.len())
+        .map(|s| {
+            let (i, v) = VARIABLES
+                .iter()
+                .enumerate()
+                .find(|(_, v)| v.derivative_of == Some(s))
+                .unwrap_or_else(|| panic!("no derivative of {}", STATES[s]));
+            unknown(i, v)
         })
         .collect();
-    let initial = outputs
+    // Outputs, states and derivatives that are calculated during initialization.
+    let mut initial: Vec<usize> = outputs
         .iter()
-        .map(|u| Unknown {
-            index: u.index,
-            dependencies: None,
-            kind: None,
-        })
+        .chain(&derivatives)
+        .map(|u| u.index)
         .collect();
+    initial.sort_unstable();
+    initial.dedup();
     ModelStructure {
         outputs: Unknowns { unknowns: outputs },
-        derivatives: Unknowns::default(),
-        initial_unknowns: Unknowns { unknowns: initial },
+        derivatives: Unknowns {
+            unknowns: derivatives,
+        },
+        initial_unknowns: Unknowns {
+            unknowns: initial
+                .into_iter()
+                .map(|index| Unknown {
+                    index,
+                    dependencies: None,
+                    kind: None,
+                })
+                .collect(),
+        },
     }
 }

@@ -2,9 +2,10 @@
 //! and the `fmi2::Model` implementation that the generic layer exports.
 
 pub mod description;
+mod exchange;
 pub mod variables;
 
-use fmi2::{EventLog, Experiment, StepError, VarInfo};
+use fmi2::{EventInfo, EventLog, Experiment, StepError, VarInfo};
 use serde::{Deserialize, Serialize};
 
 use crate::model::{Inputs, Outputs, Params, Phase};
@@ -30,18 +31,23 @@ impl Launcher {
     /// The outputs now; before the end of initialization, those of the static equilibrium.
     fn outputs(&mut self) -> Result<&Outputs, String> {
         if self.cache.is_none() {
-            let o = match &self.sim {
-                Some(sim) => sim.outputs(),
-                None => {
-                    let mut sim = Simulator::new(self.params, DEFAULT_TOLERANCE, 0.0)
-                        .map_err(|e| e.to_string())?;
-                    sim.set_inputs(self.inputs);
-                    sim.outputs()
-                }
-            };
-            self.cache = Some(o);
+            self.cache = Some(self.current()?.outputs());
         }
         Ok(self.cache.as_ref().expect("just filled"))
+    }
+
+    /// The simulation now: the live one, or before the end of initialization one built from
+    /// the parameters and inputs as set.
+    fn current(&self) -> Result<Simulator, String> {
+        match &self.sim {
+            Some(sim) => Ok(*sim),
+            None => {
+                let mut sim = Simulator::new(self.params, DEFAULT_TOLERANCE, 0.0)
+                    .map_err(|e| e.to_string())?;
+                sim.set_inputs(self.inputs);
+                Ok(sim)
+            }
+        }
     }
 
     fn var(vr: u32) -> Result<&'static variables::Variable, String> {
@@ -139,22 +145,43 @@ impl fmi2::Model for Launcher {
             reached: sim.time(),
             reason: e.to_string(),
         })?;
-        if before == Phase::Held && sim.phase() != Phase::Held {
-            if let Some(t) = sim.release_time() {
-                log.event(format_args!(
-                    "missile released from its stop at t = {t:.9} s"
-                ));
-            }
-        }
-        if before != Phase::Exited && sim.phase() == Phase::Exited {
-            if let Some(e) = sim.exit() {
-                log.event(format_args!(
-                    "missile left the tube at t = {:.9} s with {:.4} m/s",
-                    e.time, e.speed
-                ));
-            }
-        }
+        log_transitions(sim, before, log);
         Ok(())
+    }
+
+    const STATES: usize = crate::model::STATES;
+    const EVENT_INDICATORS: usize = crate::model::phase::EVENTS;
+    const MODEL_EXCHANGE: bool = true;
+
+    fn set_time(&mut self, t: f64) -> Result<(), String> {
+        self.me_set_time(t)
+    }
+    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), String> {
+        self.me_states(x)
+    }
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
+        self.me_set_states(x)
+    }
+    fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
+        self.me_derivatives(dx)
+    }
+    fn event_indicators(&mut self, z: &mut [f64]) -> Result<(), String> {
+        self.me_event_indicators(z)
+    }
+    fn nominals(&self, x: &mut [f64]) {
+        Self::me_nominals(x)
+    }
+    fn update_discrete_states(&mut self, log: &dyn EventLog) -> Result<EventInfo, String> {
+        self.me_update(log)
+    }
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Result<(), String> {
+        self.directional(unknowns, knowns, dv_known, dv_unknown)
     }
 
     fn serialize(&self) -> Vec<u8> {
@@ -172,6 +199,25 @@ impl fmi2::Model for Launcher {
             return Err("model state rejected: non-finite inputs".into());
         }
         Ok(l)
+    }
+}
+
+/// Logs the release and the exit if they happened since the phase was `before`.
+fn log_transitions(sim: &Simulator, before: Phase, log: &dyn EventLog) {
+    if before == Phase::Held && sim.phase() != Phase::Held {
+        if let Some(t) = sim.release_time() {
+            log.event(format_args!(
+                "missile released from its stop at t = {t:.9} s"
+            ));
+        }
+    }
+    if before != Phase::Exited && sim.phase() == Phase::Exited {
+        if let Some(e) = sim.exit() {
+            log.event(format_args!(
+                "missile left the tube at t = {:.9} s with {:.4} m/s",
+                e.time, e.speed
+            ));
+        }
     }
 }
 

@@ -1,5 +1,7 @@
 //! The variable table of the FMU: written once, here. Value references are positions in it;
-//! the model description, the GUID and the Get/Set dispatch all read it.
+//! the model description (variables, units, model structure), the GUID, the Get/Set
+//! dispatch, the continuous states of Model Exchange and the directional derivatives all
+//! read it.
 
 use fmi2::{Causality, Initial, VarInfo, VarKind, Variability};
 
@@ -25,8 +27,12 @@ pub struct Variable {
     /// Start value (parameters and inputs).
     pub start: Option<f64>,
     pub range: Option<Range>,
-    /// The inputs this output depends on directly (feed-through).
-    pub feedthrough: &'static [&'static str],
+    /// What this output or derivative depends on directly: names of inputs and states.
+    pub depends: &'static [&'static str],
+    /// Index in the continuous-state vector, if this variable is a state (Model Exchange).
+    pub state: Option<usize>,
+    /// The state this variable is the time derivative of.
+    pub derivative_of: Option<usize>,
     pub access: Access,
 }
 
@@ -40,7 +46,7 @@ impl Variable {
     pub fn initial(&self) -> Option<Initial> {
         match self.causality {
             Causality::Parameter => Some(Initial::Exact),
-            Causality::Output => Some(Initial::Calculated),
+            Causality::Output | Causality::Local => Some(Initial::Calculated),
             _ => None,
         }
     }
@@ -55,7 +61,35 @@ impl Variable {
     }
 }
 
-const GROUND: &[&str] = &["ground.y1", "ground.y2", "ground.v1", "ground.v2"];
+/// The continuous states, in the order of the model's state vector [q, q̇], and their
+/// nominal magnitudes.
+pub const STATES: [&str; 8] = [
+    "stand.y",
+    "stand.phi",
+    "sight.phi",
+    "missile.x",
+    "stand.v",
+    "stand.w",
+    "sight.w",
+    "missile.v",
+];
+pub const NOMINALS: [f64; 8] = [0.1, 0.1, 0.1, 1.0, 1.0, 1.0, 10.0, 10.0];
+
+/// Everything an acceleration depends on: every state and every input.
+const ALL: &[&str] = &[
+    "stand.y",
+    "stand.phi",
+    "sight.phi",
+    "missile.x",
+    "stand.v",
+    "stand.w",
+    "sight.w",
+    "missile.v",
+    "ground.y1",
+    "ground.y2",
+    "ground.v1",
+    "ground.v2",
+];
 
 macro_rules! input {
     ($name:literal, $unit:literal, $field:ident, $desc:literal) => {
@@ -67,23 +101,27 @@ macro_rules! input {
             description: $desc,
             start: Some(0.0),
             range: None,
-            feedthrough: &[],
+            depends: &[],
+            state: None,
+            derivative_of: None,
             access: Access::Input(|i| i.$field, |i, v| i.$field = v),
         }
     };
 }
 
-macro_rules! output {
-    ($name:literal, $var:ident, $unit:literal, $feed:expr, $get:expr, $desc:literal) => {
+macro_rules! var {
+    ($name:literal, $causality:ident, $var:ident, $unit:literal, $deps:expr, $state:expr, $der:expr, $get:expr, $desc:literal) => {
         Variable {
             name: $name,
-            causality: Causality::Output,
+            causality: Causality::$causality,
             variability: Variability::$var,
             unit: $unit,
             description: $desc,
             start: None,
             range: None,
-            feedthrough: $feed,
+            depends: $deps,
+            state: $state,
+            derivative_of: $der,
             access: Access::Real($get),
         }
     };
@@ -117,139 +155,204 @@ const INPUTS: &[Variable] = &[
 ];
 
 const OUTPUTS: &[Variable] = &[
-    output!(
+    var!(
         "stand.y",
+        Output,
         Continuous,
         "m",
-        &[],
+        &["stand.y"],
+        Some(0),
+        None,
         |o| o.stand_y,
         "vertical displacement of the stand centre of mass S_p from static equilibrium"
     ),
-    output!(
+    var!(
         "stand.v",
+        Output,
         Continuous,
         "m/s",
-        &[],
+        &["stand.v"],
+        Some(4),
+        Some(0),
         |o| o.stand_v,
         "vertical velocity of S_p"
     ),
-    output!(
+    var!(
         "stand.a",
+        Output,
         Continuous,
         "m/s2",
-        GROUND,
+        ALL,
+        None,
+        Some(4),
         |o| o.stand_a,
         "absolute vertical acceleration of S_p (the accelerometer signal)"
     ),
-    output!(
+    var!(
         "stand.phi",
+        Output,
         Continuous,
         "rad",
-        &[],
+        &["stand.phi"],
+        Some(1),
+        None,
         |o| o.stand_phi,
         "stand pitch angle, positive nose-up"
     ),
-    output!(
+    var!(
         "stand.w",
+        Output,
         Continuous,
         "rad/s",
-        &[],
+        &["stand.w"],
+        Some(5),
+        Some(1),
         |o| o.stand_w,
         "stand pitch rate"
     ),
-    output!(
+    var!(
         "stand.alpha",
+        Output,
         Continuous,
         "rad/s2",
-        GROUND,
+        ALL,
+        None,
+        Some(5),
         |o| o.stand_alpha,
         "stand pitch acceleration"
     ),
-    output!(
+    var!(
         "sight.phi",
+        Output,
         Continuous,
         "rad",
-        &[],
+        &["sight.phi"],
+        Some(2),
+        None,
         |o| o.sight_phi,
         "sight pitch angle from its static attitude"
     ),
-    output!(
+    var!(
         "sight.w",
+        Output,
         Continuous,
         "rad/s",
-        &[],
+        &["sight.w"],
+        Some(6),
+        Some(2),
         |o| o.sight_w,
         "sight pitch rate"
     ),
-    output!(
+    var!(
         "sight.alpha",
+        Output,
         Continuous,
         "rad/s2",
-        GROUND,
+        ALL,
+        None,
+        Some(6),
         |o| o.sight_alpha,
         "sight pitch acceleration"
     ),
-    output!(
+    var!(
         "missile.x",
+        Output,
         Continuous,
         "m",
-        &[],
+        &["missile.x"],
+        Some(3),
+        None,
         |o| o.missile_x,
         "missile centre of mass along the tube from the hinge (held at its exit value after exit)"
     ),
-    output!(
+    var!(
         "missile.v",
+        Output,
         Continuous,
         "m/s",
-        &[],
+        &["missile.v"],
+        Some(7),
+        None,
         |o| o.missile_v,
-        "missile velocity along the tube"
+        "missile velocity along the tube (held at the exit speed after exit)"
     ),
-    output!(
+    var!(
         "missile.a",
+        Output,
         Continuous,
         "m/s2",
-        GROUND,
+        ALL,
+        None,
+        None,
         |o| o.missile_a,
-        "missile acceleration along the tube"
+        "missile acceleration along the tube (held at its exit value after exit)"
     ),
-    output!(
+    var!(
         "missile.m",
+        Output,
         Continuous,
         "kg",
         &[],
+        None,
+        None,
         |o| o.missile_m,
         "current missile mass"
     ),
-    output!(
+    var!(
         "missile.J",
+        Output,
         Continuous,
         "kg.m2",
         &[],
+        None,
+        None,
         |o| o.missile_j,
         "current missile transverse inertia"
     ),
-    output!(
+    var!(
         "motor.thrust",
+        Output,
         Continuous,
         "N",
         &[],
+        None,
+        None,
         |o| o.thrust,
         "current booster thrust"
     ),
-    output!(
+    var!(
         "legs.F1",
+        Output,
         Continuous,
         "N",
-        &["ground.y1", "ground.v1"],
+        &[
+            "stand.y",
+            "stand.phi",
+            "stand.v",
+            "stand.w",
+            "ground.y1",
+            "ground.v1"
+        ],
+        None,
+        None,
         |o| o.leg_f1,
         "ground reaction under the front leg, positive up, static load included"
     ),
-    output!(
+    var!(
         "legs.F2",
+        Output,
         Continuous,
         "N",
-        &["ground.y2", "ground.v2"],
+        &[
+            "stand.y",
+            "stand.phi",
+            "stand.v",
+            "stand.w",
+            "ground.y2",
+            "ground.v2"
+        ],
+        None,
+        None,
         |o| o.leg_f2,
         "ground reaction under the rear leg, positive up, static load included"
     ),
@@ -261,48 +364,87 @@ const OUTPUTS: &[Variable] = &[
         description: "0 held on the stop, 1 moving in the tube, 2 left the tube",
         start: None,
         range: None,
-        feedthrough: &[],
+        depends: &[],
+        state: None,
+        derivative_of: None,
         access: Access::Integer(|o| o.phase as i32),
     },
-    output!(
+    var!(
         "missile.tRelease",
+        Output,
         Discrete,
         "s",
         &[],
+        None,
+        None,
         |o| o.release_time,
         "time the missile left its stop (0 until then)"
     ),
-    output!(
+    var!(
         "missile.tExit",
+        Output,
         Discrete,
         "s",
         &[],
+        None,
+        None,
         |o| o.exit.time,
         "exit time from the tube (0 until exit)"
     ),
-    output!(
+    var!(
         "missile.vExit",
+        Output,
         Discrete,
         "m/s",
         &[],
+        None,
+        None,
         |o| o.exit.speed,
         "exit speed along the tube (0 until exit)"
     ),
-    output!(
+    var!(
         "sight.phiExit",
+        Output,
         Discrete,
         "rad",
         &[],
+        None,
+        None,
         |o| o.exit.sight_phi,
         "sight angle at the exit instant, the launch disturbance (0 until exit)"
     ),
-    output!(
+    var!(
         "sight.wExit",
+        Output,
         Discrete,
         "rad/s",
         &[],
+        None,
+        None,
         |o| o.exit.sight_w,
         "sight rate at the exit instant (0 until exit)"
+    ),
+    var!(
+        "der(missile.x)",
+        Local,
+        Continuous,
+        "m/s",
+        &["missile.v"],
+        None,
+        Some(3),
+        |o| o.der_missile_x,
+        "time derivative of the state missile.x (zero while held and after exit)"
+    ),
+    var!(
+        "der(missile.v)",
+        Local,
+        Continuous,
+        "m/s2",
+        ALL,
+        None,
+        Some(7),
+        |o| o.der_missile_v,
+        "time derivative of the state missile.v (zero while held and after exit)"
     ),
 ];
 
@@ -315,7 +457,9 @@ const fn parameter(p: &ParamSpec) -> Variable {
         description: p.description,
         start: Some(p.default),
         range: Some(p.range),
-        feedthrough: &[],
+        depends: &[],
+        state: None,
+        derivative_of: None,
         access: Access::Param(p.get, p.set),
     }
 }

@@ -38,6 +38,9 @@ pub struct Outputs {
     pub thrust: f64,
     pub leg_f1: f64,
     pub leg_f2: f64,
+    /// Time derivatives of the missile's two states (zero while they are frozen).
+    pub der_missile_x: f64,
+    pub der_missile_v: f64,
     pub phase: Phase,
     /// When the missile left its stop (zero until then; set by the simulation).
     pub release_time: f64,
@@ -64,8 +67,9 @@ impl Model {
         let leg = |i: usize| -c.elements[i].force(&q, &qd);
         let exit = exit.copied().unwrap_or_default();
         let (missile, motor) = if phase == Phase::Exited {
+            // The frozen states are the exit position and speed.
             (
-                [exit.x, exit.speed, exit.accel],
+                [q[X_R], qd[X_R], exit.accel],
                 MotorState {
                     thrust: exit.thrust,
                     mass: exit.mass,
@@ -93,6 +97,12 @@ impl Model {
             thrust: motor.thrust,
             leg_f1: leg(0),
             leg_f2: leg(1),
+            der_missile_x: if phase == Phase::InTube { qd[X_R] } else { 0.0 },
+            der_missile_v: if phase == Phase::InTube {
+                qdd[X_R]
+            } else {
+                0.0
+            },
             phase,
             release_time: 0.0,
             exit,

@@ -121,15 +121,66 @@ impl Simulator {
 
     /// The outputs at the current time.
     pub fn outputs(&self) -> Outputs {
-        let mut o = self.model.outputs(
-            self.t,
-            &self.x,
-            self.phase,
-            &self.inputs,
-            self.exit.as_ref(),
-        );
+        self.outputs_with(&self.x, &self.inputs)
+    }
+
+    /// The outputs at the current time and phase for another state and other inputs.
+    pub fn outputs_with(&self, x: &State, inputs: &Inputs) -> Outputs {
+        let mut o = self
+            .model
+            .outputs(self.t, x, self.phase, inputs, self.exit.as_ref());
         o.release_time = self.release_time.unwrap_or(0.0);
         o
+    }
+
+    /// Model Exchange: the importer integrates and sets time and state directly.
+    pub fn set_time(&mut self, t: f64) {
+        self.t = t;
+        self.needs_restart = true;
+    }
+
+    pub fn set_continuous_state(&mut self, x: State) {
+        self.x = x;
+        self.needs_restart = true;
+    }
+
+    /// dx/dt now.
+    pub fn derivative(&self) -> State {
+        self.model
+            .derivative(self.t, &self.x, self.phase, &self.inputs)
+    }
+
+    /// The phase's event functions now (an event where one falls through zero).
+    pub fn event_indicators(&self) -> [f64; EVENTS] {
+        self.model
+            .event_functions(self.t, &self.x, self.phase, &self.inputs)
+    }
+
+    /// The next thrust breakpoint after now, if any (a time event).
+    pub fn next_time_event(&self) -> Option<f64> {
+        Some(self.next_breakpoint()).filter(|t| t.is_finite())
+    }
+
+    /// Applies the transitions due now (at most one per phase change). Returns whether one
+    /// was applied and whether it changed the state's values.
+    pub fn settle(&mut self) -> (bool, bool) {
+        let (mut any, mut changed) = (false, false);
+        for _ in 0..3 {
+            match self
+                .model
+                .due_transition(self.t, &self.x, self.phase, &self.inputs)
+            {
+                Some(tr) => {
+                    let before = self.x;
+                    self.apply(tr);
+                    any = true;
+                    changed |= before != self.x;
+                    self.needs_restart = true;
+                }
+                None => break,
+            }
+        }
+        (any, changed)
     }
 
     /// Checks a simulator read from outside (a deserialized FMU state): the model must be
@@ -186,16 +237,8 @@ impl Simulator {
         loop {
             let end = self.next_breakpoint();
             if self.needs_restart {
-                // Transitions already due here (at most one per phase change).
-                for _ in 0..3 {
-                    match self
-                        .model
-                        .due_transition(self.t, &self.x, self.phase, &self.inputs)
-                    {
-                        Some(tr) => self.apply(tr),
-                        None => break,
-                    }
-                }
+                // Transitions already due here.
+                self.settle();
                 let seg = Segment {
                     model: &self.model,
                     phase: self.phase,

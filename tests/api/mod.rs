@@ -107,6 +107,11 @@ impl Log {
     }
 
     pub fn instantiate(&self, name: &str) -> fmi2Component {
+        self.instantiate_as(name, fmi2CoSimulation)
+    }
+
+    /// An instance of the given fmuType (fmi2ModelExchange or fmi2CoSimulation).
+    pub fn instantiate_as(&self, name: &str, fmu_type: i32) -> fmi2Component {
         let cb = self.callbacks();
         let name = CString::new(name).unwrap();
         let guid = CString::new(guid()).unwrap();
@@ -114,7 +119,7 @@ impl Log {
         unsafe {
             ffi::instantiate::<L>(
                 name.as_ptr(),
-                fmi2CoSimulation,
+                fmu_type,
                 guid.as_ptr(),
                 c"".as_ptr(),
                 &cb,

@@ -73,13 +73,21 @@ def test_variables_follow_interface(model_description):
     for name in ("missile.tExit", "missile.vExit", "sight.phiExit", "sight.wExit"):
         assert by_name[name].variability == "discrete"
     extra = set(by_name) - seen
-    assert extra <= {"missile.tRelease"}, extra
+    assert extra <= {"missile.tRelease", "der(missile.x)", "der(missile.v)"}, extra
     cs = model_description.coSimulation
     assert cs.modelIdentifier == "ShoradLaunch"
     assert cs.canHandleVariableCommunicationStepSize and cs.canGetAndSetFMUstate
     assert cs.canSerializeFMUstate and cs.canNotUseMemoryManagementFunctions
     assert not cs.canBeInstantiatedOnlyOncePerProcess and not cs.needsExecutionTool
-    assert not cs.providesDirectionalDerivative
+    assert cs.providesDirectionalDerivative
+    me = model_description.modelExchange
+    assert me.modelIdentifier == "ShoradLaunch" and me.providesDirectionalDerivative
+    assert me.canGetAndSetFMUstate and me.canSerializeFMUstate
+    assert model_description.numberOfContinuousStates == 8
+    assert model_description.numberOfEventIndicators == 2
+    states = [d.variable.derivative.name for d in model_description.derivatives]
+    assert states == ["stand.y", "stand.phi", "sight.phi", "missile.x",
+                      "stand.v", "stand.w", "sight.w", "missile.v"]
     de = model_description.defaultExperiment
     assert (float(de.startTime), float(de.stopTime), float(de.stepSize), float(de.tolerance)) == (0, 3, 1e-3, 1e-6)
     rad = [u for u in model_description.unitDefinitions if u.name == "rad"][0]

@@ -2,6 +2,7 @@
 //! through the packaged FMU's own C API, print its summary next to the paper's figures, and
 //! write every output to a CSV.
 
+mod crosscheck;
 mod package;
 
 use std::io::Write;
@@ -109,5 +110,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     csv.flush()?;
     println!("\nevery output at 1 ms: {}", csv_path.display());
+    crosscheck::write(&lib, guid, &out)?;
+    println!(
+        "cross-check files: {}",
+        out.join(format!("{MODEL_IDENTIFIER}_{{in.csv,ref.csv,ref.opt}}"))
+            .display()
+    );
     Ok(())
 }
