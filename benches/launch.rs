@@ -1,55 +1,175 @@
-//! Benchmark of the physics core: the default launch 0-3 s through the Rust library.
-//! Prints wall time, right-hand-side evaluations, accepted and rejected steps.
-//! Run: cargo bench --bench launch
+//! Benchmark (not a test): the default launch 0-3 s.
+//! 1. Through the Rust library: wall time, right-hand-side evaluations, steps.
+//! 2. Through the packaged FMU's exported C API (dlopen, as an importer): total wall time,
+//!    real-time factor, fmi2DoStep and fmi2GetReal latency distributions over 100 runs, at
+//!    rtol 1e-6 and 1e-9; written to target/bench/capi.json for benches/baseline.py.
+//!
+//! Run: bash benches/run.sh (or cargo bench --bench launch after cargo run --release).
 
+use std::path::Path;
 use std::time::Instant;
 
+use fmi2::import::{Instance, Library};
+use shorad_launch::fmu::variables::{GUID, VARIABLES};
 use shorad_launch::model::Params;
 use shorad_launch::simulation::Simulator;
+use shorad_launch::solver::Stats;
 
-fn run(rtol: f64, dt: Option<f64>) -> (f64, shorad_launch::solver::Stats) {
-    let mut sim = Simulator::new(Params::default(), rtol, 0.0).unwrap();
+const STOP: f64 = 3.0;
+const H: f64 = 1e-3;
+const RUNS: usize = 100;
+
+fn library_run(rtol: f64, dt: Option<f64>) -> (f64, Stats) {
+    let mut sim = Simulator::new(Params::default(), rtol, 0.0).expect("default parameters");
     let start = Instant::now();
     match dt {
         Some(dt) => {
-            for k in 1..=(3.0 / dt).round() as usize {
-                sim.advance_to(k as f64 * dt).unwrap();
+            for k in 1..=(STOP / dt).round() as usize {
+                sim.advance_to(k as f64 * dt).expect("step");
                 std::hint::black_box(sim.outputs());
             }
         }
-        None => sim.advance_to(3.0).unwrap(),
+        None => sim.advance_to(STOP).expect("run"),
     }
     (start.elapsed().as_secs_f64(), sim.stats())
 }
 
+fn percentile(sorted: &[f64], p: f64) -> f64 {
+    sorted[((sorted.len() - 1) as f64 * p).round() as usize]
+}
+
+struct CapiFigures {
+    wall_ms: f64,
+    wall_ms_with_outputs: f64,
+    step_us: [f64; 3],
+    get_us: [f64; 3],
+}
+
+/// 100 runs through the C API; per run 3000 fmi2DoStep, each followed by one fmi2GetReal of
+/// every Real output. Wall times are medians over the runs.
+fn capi_runs(lib: &Library, rtol: f64) -> Result<CapiFigures, String> {
+    let outs: Vec<u32> = VARIABLES
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == fmi2::Causality::Output && v.kind() == fmi2::VarKind::Real)
+        .map(|(i, _)| i as u32)
+        .collect();
+    let mut values = vec![0.0; outs.len()];
+    let n = (STOP / H).round() as usize;
+    let (mut steps, mut gets) = (Vec::with_capacity(RUNS * n), Vec::with_capacity(RUNS * n));
+    let (mut walls, mut walls_out) = (Vec::new(), Vec::new());
+    for run in 0..2 * RUNS {
+        let with_outputs = run % 2 == 1;
+        let mut fmu = Instance::new(lib, "bench", GUID)?;
+        fmu.initialize(rtol, STOP)?;
+        let start = Instant::now();
+        for k in 1..=n {
+            let t0 = Instant::now();
+            fmu.step_to(k as f64 * H)?;
+            let t1 = Instant::now();
+            if with_outputs {
+                fmu.get_real(&outs, &mut values)?;
+                gets.push((Instant::now() - t1).as_secs_f64() * 1e6);
+            } else {
+                steps.push((t1 - t0).as_secs_f64() * 1e6);
+            }
+        }
+        let wall = start.elapsed().as_secs_f64() * 1e3;
+        if with_outputs {
+            walls_out.push(wall);
+        } else {
+            walls.push(wall);
+        }
+        std::hint::black_box(&values);
+    }
+    for v in [&mut steps, &mut gets, &mut walls, &mut walls_out] {
+        v.sort_by(f64::total_cmp);
+    }
+    let dist = |v: &[f64]| [percentile(v, 0.5), percentile(v, 0.99), v[v.len() - 1]];
+    Ok(CapiFigures {
+        wall_ms: percentile(&walls, 0.5),
+        wall_ms_with_outputs: percentile(&walls_out, 0.5),
+        step_us: dist(&steps),
+        get_us: dist(&gets),
+    })
+}
+
 fn main() {
-    println!("default RBS-70 launch, 0-3 s, through the Rust library (best of 20 runs)");
+    println!("default RBS-70 launch, 0-{STOP} s");
+    println!("\n1. Rust library (best of 20 runs):");
     println!(
-        "{:<8} {:<16} {:>12} {:>10} {:>10} {:>9} {:>9}",
-        "rtol", "output", "wall [ms]", "x realtime", "rhs evals", "accepted", "rejected"
+        "{:<7} {:<15} {:>10} {:>11} {:>10} {:>9} {:>9}",
+        "rtol", "outputs", "wall [ms]", "x realtime", "rhs evals", "accepted", "rejected"
     );
-    for rtol in [1e-6, 1e-10] {
-        for dt in [None, Some(1e-3)] {
-            let mut best = f64::INFINITY;
-            let mut stats = Default::default();
+    for rtol in [1e-6, 1e-9] {
+        for dt in [None, Some(H)] {
+            let (mut best, mut stats) = (f64::INFINITY, Stats::default());
             for _ in 0..20 {
-                let (t, s) = run(rtol, dt);
+                let (t, s) = library_run(rtol, dt);
                 if t < best {
-                    best = t;
-                    stats = s;
+                    (best, stats) = (t, s);
                 }
             }
-            let s: shorad_launch::solver::Stats = stats;
             println!(
-                "{:<8.0e} {:<16} {:>12.3} {:>10.0} {:>10} {:>9} {:>9}",
+                "{:<7.0e} {:<15} {:>10.3} {:>11.0} {:>10} {:>9} {:>9}",
                 rtol,
-                dt.map_or("end only".to_string(), |d| format!("every {d} s")),
+                dt.map_or("at 3 s only".to_string(), |d| format!("every {d} s")),
                 best * 1e3,
-                3.0 / best,
-                s.rhs_evals,
-                s.accepted,
-                s.rejected
+                STOP / best,
+                stats.rhs_evals,
+                stats.accepted,
+                stats.rejected
             );
         }
     }
+
+    let so = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("target/fmu/unpacked/binaries/linux64/ShoradLaunch.so");
+    let lib = match Library::load(&so) {
+        Ok(l) => l,
+        Err(e) => {
+            println!("\n2. C API: skipped ({e}); run `cargo run --release` first");
+            return;
+        }
+    };
+    println!("\n2. The packaged FMU through its C API (dlopen), {RUNS} runs of 3000 steps of {H} s each (medians; latencies over all steps):");
+    println!(
+        "{:<7} {:>10} {:>11} {:>15} {:>11} {:>26} {:>24}",
+        "rtol",
+        "wall [ms]",
+        "x realtime",
+        "+GetReal [ms]",
+        "x realtime",
+        "fmi2DoStep p50/p99/max us",
+        "fmi2GetReal p50/p99/max"
+    );
+    let mut json = String::from("{");
+    for rtol in [1e-6, 1e-9] {
+        let f = capi_runs(&lib, rtol).expect("C API run");
+        println!(
+            "{:<7.0e} {:>10.3} {:>11.0} {:>15.3} {:>11.0} {:>8.2} {:>7.2} {:>8.1} {:>8.2} {:>7.2} {:>7.1}",
+            rtol,
+            f.wall_ms,
+            STOP * 1e3 / f.wall_ms,
+            f.wall_ms_with_outputs,
+            STOP * 1e3 / f.wall_ms_with_outputs,
+            f.step_us[0],
+            f.step_us[1],
+            f.step_us[2],
+            f.get_us[0],
+            f.get_us[1],
+            f.get_us[2]
+        );
+        if json.len() > 1 {
+            json.push(',');
+        }
+        json += &format!(
+            "\"{rtol:e}\": {{\"wall_ms\": {}, \"wall_ms_with_outputs\": {}, \"step_p50_us\": {}, \"step_p99_us\": {}, \"step_max_us\": {}}}",
+            f.wall_ms, f.wall_ms_with_outputs, f.step_us[0], f.step_us[1], f.step_us[2]
+        );
+    }
+    json.push('}');
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/bench");
+    std::fs::create_dir_all(&dir).expect("target/bench");
+    std::fs::write(dir.join("capi.json"), json).expect("capi.json");
 }

@@ -1,6 +1,8 @@
 //! No heap allocation while stepping: a counting global allocator around the solver and the
 //! launch simulation.
 
+mod api;
+
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
@@ -96,4 +98,63 @@ fn no_allocation_while_stepping() {
     assert!(sim.exit().is_some());
     assert_eq!(solver_allocs, 0);
     assert_eq!(sim_allocs, 0);
+}
+
+#[test]
+fn no_allocation_in_do_step_and_get_set_through_the_c_api() {
+    use api::*;
+    let log = Log::new();
+    let c = log.instantiate("alloc");
+    assert_eq!(setup(c, Some(3.0)), fmi2Status::fmi2OK);
+    assert_eq!(enter_init(c), fmi2Status::fmi2OK);
+    assert_eq!(exit_init(c), fmi2Status::fmi2OK);
+    let outs: Vec<u32> = shorad_launch::fmu::variables::VARIABLES
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == fmi2::Causality::Output && v.kind() == fmi2::VarKind::Real)
+        .map(|(i, _)| i as u32)
+        .collect();
+    let mut values = vec![0.0; outs.len()];
+    let inputs = [vr("ground.y1"), vr("ground.v1")];
+    let phase = [vr("missile.phase")];
+    let mut p = [0i32];
+    let before = allocations();
+    let mut phases_seen = [false; 3];
+    // SAFETY: c is live; both arrays hold one element.
+    unsafe { ffi::get_integer::<L>(c, phase.as_ptr(), 1, p.as_mut_ptr()) };
+    phases_seen[p[0] as usize] = true;
+    let mut per_call = [0u64; 4];
+    for k in 0..3000 {
+        let t = k as f64 * 1e-3;
+        // A slowly rising ground under the front leg: the inputs change at every step.
+        let u = [1e-6 * k as f64, 1e-3];
+        let a0 = allocations();
+        assert_eq!(set_real(c, &inputs, &u), fmi2Status::fmi2OK);
+        let a1 = allocations();
+        assert_eq!(do_step(c, t, 1e-3), fmi2Status::fmi2OK);
+        let a2 = allocations();
+        assert_eq!(get_real(c, &outs, &mut values), fmi2Status::fmi2OK);
+        let a3 = allocations();
+        // SAFETY: c is live; both arrays hold one element.
+        let s = unsafe { ffi::get_integer::<L>(c, phase.as_ptr(), 1, p.as_mut_ptr()) };
+        assert_eq!(s, fmi2Status::fmi2OK);
+        let a4 = allocations();
+        for (i, d) in [a1 - a0, a2 - a1, a3 - a2, a4 - a3].iter().enumerate() {
+            per_call[i] += d;
+        }
+        phases_seen[p[0] as usize] = true;
+    }
+    let during = allocations() - before;
+    assert_eq!(terminate(c), fmi2Status::fmi2OK);
+    free(c);
+    println!(
+        "3000 x (fmi2SetReal, fmi2DoStep, fmi2GetReal of {} outputs, fmi2GetInteger), phases seen {phases_seen:?}: {during} allocations (per function {per_call:?})",
+        outs.len()
+    );
+    assert_eq!(
+        phases_seen,
+        [true, true, true],
+        "the steps must cross the release and the exit"
+    );
+    assert_eq!(during, 0);
 }

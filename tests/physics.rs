@@ -334,3 +334,25 @@ fn ground_inputs_move_the_leg_reactions() {
     assert!(sim.state()[0].abs() > 1e-4, "the stand must move");
     let _ = Vector4::<f64>::zeros();
 }
+
+#[test]
+fn transitions_fire_at_their_event_to_within_a_tolerance() {
+    use shorad_launch::model::Transition;
+    let model = Model::new(Params::default()).unwrap();
+    let inp = Inputs::default();
+    let at = |travel: f64, v: f64| state([0.0, 0.0, 0.0, travel], [0.0, 0.0, 0.0, v]);
+    // An importer's root finder may stop a hair short of the exit: it still exits.
+    let due = |x: State| model.due_transition(0.04, &x, Phase::InTube, &inp);
+    assert_eq!(due(at(1.1 - 1e-12, 49.0)), Some(Transition::Exit));
+    assert_eq!(due(at(1.1 - 1e-6, 49.0)), None);
+    // On the stop at rest (just released): no return; moving back through it: return.
+    assert_eq!(due(at(0.0, 0.0)), None);
+    assert_eq!(due(at(-1e-12, -0.1)), Some(Transition::Return));
+    // Held with the thrust still below the weight component: no release.
+    let held = model.initial_state();
+    assert_eq!(model.due_transition(0.0, &held, Phase::Held, &inp), None);
+    assert_eq!(
+        model.due_transition(0.02, &held, Phase::Held, &inp),
+        Some(Transition::Release)
+    );
+}

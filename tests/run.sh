@@ -14,17 +14,7 @@ echo "== cargo test --features fault-injection (the FMI boundary under faults)"
 cargo test --release --features fault-injection --test fmi_boundary
 
 echo "== tools: xmllint and the Python environment"
-if ! command -v xmllint >/dev/null 2>&1; then
-  if [ "$(id -u)" = 0 ]; then SUDO=""; else SUDO="sudo"; fi
-  $SUDO apt-get update -qq >/dev/null
-  $SUDO apt-get install -y -qq libxml2-utils >/dev/null
-fi
-if [ ! -x .venv/bin/python ] || ! cmp -s tests/requirements.txt .venv/requirements.txt; then
-  rm -rf .venv
-  python3 -m venv .venv
-  .venv/bin/pip install -q --disable-pip-version-check -r tests/requirements.txt
-  cp tests/requirements.txt .venv/requirements.txt
-fi
+source tests/venv.sh
 
 echo "== build the FMU (the main job)"
 cargo run --release >/dev/null

@@ -136,7 +136,10 @@ impl fmi2::Model for Launcher {
     }
 
     fn do_step(&mut self, _from: f64, to: f64, log: &dyn EventLog) -> Result<(), StepError> {
-        let sim = self.sim.as_mut().ok_or("not initialized".to_string())?;
+        let sim = self
+            .sim
+            .as_mut()
+            .ok_or_else(|| "not initialized".to_string())?;
         let before = sim.phase();
         self.cache = None;
         #[cfg(feature = "fault-injection")]

@@ -73,7 +73,7 @@ pub const STATES: [&str; 8] = [
     "sight.w",
     "missile.v",
 ];
-pub const NOMINALS: [f64; 8] = [0.1, 0.1, 0.1, 1.0, 1.0, 1.0, 10.0, 10.0];
+pub const NOMINALS: [f64; 8] = crate::model::STATE_SCALES;
 
 /// Everything an acceleration depends on: every state and every input.
 const ALL: &[&str] = &[

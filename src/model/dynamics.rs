@@ -3,7 +3,7 @@
 
 use nalgebra::{Matrix4, Vector2, Vector4};
 
-use super::kinematics::{unit_row, Body, PointKin, Row, PHI_P, PHI_V, X_R, Y_P};
+use super::kinematics::{unit_row, Body, Jacobian, PointKin, Row, PHI_P, PHI_V, X_R, Y_P};
 use super::schedule::MotorState;
 use super::{Inputs, Model, Phase, State};
 
@@ -41,8 +41,9 @@ pub struct Configuration {
     pub motor: MotorState,
     /// Unit vector along the tube axis.
     pub axis: Vector2<f64>,
-    /// The material point of the tube that coincides with the missile's centre of mass.
-    pub tube_point: PointKin,
+    /// Jacobian of the material point of the tube that coincides with the missile's centre
+    /// of mass.
+    pub tube_jac: Jacobian,
 }
 
 /// M q̈ = f, before any coordinate is frozen.
@@ -85,19 +86,21 @@ impl Model {
     pub fn configuration(&self, t: f64, x: &State, phase: Phase, inp: &Inputs) -> Configuration {
         let p = &self.params;
         let (q, qd) = split(x);
-        let zero = Row::zeros();
         let stand = PointKin::linear(Vector2::zeros(), Vector2::new(0.0, 1.0) * unit_row(Y_P), &q);
         // S_v: h_v along the stand's up axis, angle φ_p + π/2.
         let hinge = stand.along(
             q[PHI_P] + std::f64::consts::FRAC_PI_2,
-            &unit_row(PHI_P),
+            PHI_P,
             p.sight_h,
-            &zero,
+            None,
             &qd,
         );
         let psi = p.elevation + q[PHI_V];
-        let missile = hinge.along(psi, &unit_row(PHI_V), q[X_R], &unit_row(X_R), &qd);
-        let tube_point = hinge.along(psi, &unit_row(PHI_V), q[X_R], &zero, &qd);
+        let missile = hinge.along(psi, PHI_V, q[X_R], Some(X_R), &qd);
+        // The tube's material point at S_r moves with the tube but does not slide: its
+        // Jacobian is the missile's without the sliding column (∂r_r/∂x_r = e).
+        let axis = Vector2::new(missile.jac[(0, X_R)], missile.jac[(1, X_R)]);
+        let tube_jac = missile.jac - axis * unit_row(X_R);
         let motor = if phase.carries_missile() {
             self.schedule.at(t)
         } else {
@@ -121,19 +124,19 @@ impl Model {
                     mass: p.stand_m,
                     inertia: p.stand_j,
                     com: stand,
-                    ang: unit_row(PHI_P),
+                    ang: PHI_P,
                 },
                 Body {
                     mass: p.sight_m,
                     inertia: p.sight_j,
                     com: hinge,
-                    ang: unit_row(PHI_V),
+                    ang: PHI_V,
                 },
                 Body {
                     mass: motor.mass,
                     inertia: motor.inertia,
                     com: missile,
-                    ang: unit_row(PHI_V),
+                    ang: PHI_V,
                 },
             ],
             elements: [
@@ -163,8 +166,8 @@ impl Model {
                 ),
             ],
             motor,
-            axis: super::kinematics::direction(psi),
-            tube_point,
+            axis,
+            tube_jac,
         }
     }
 
@@ -174,13 +177,23 @@ impl Model {
         let gravity = Vector2::new(0.0, -self.params.g);
         let mut mass = Matrix4::zeros();
         let mut force = Vector4::zeros();
+        // M = Σ_bodies m JᵀJ (on and above the diagonal, mirrored, so M is exactly symmetric)
+        // plus each body's inertia on its angle's diagonal entry.
+        for i in 0..4 {
+            for j in i..4 {
+                let mut m_ij = 0.0;
+                for b in &c.bodies {
+                    let jac = &b.com.jac;
+                    m_ij += b.mass * (jac[(0, i)] * jac[(0, j)] + jac[(1, i)] * jac[(1, j)]);
+                }
+                mass[(i, j)] = m_ij;
+                mass[(j, i)] = m_ij;
+            }
+        }
         for b in &c.bodies {
-            mass +=
-                b.mass * b.com.jac.transpose() * b.com.jac + b.inertia * b.ang.transpose() * b.ang;
+            mass[(b.ang, b.ang)] += b.inertia;
             force += b.com.jac.transpose() * (b.mass * (gravity - b.com.bias));
         }
-        // JᵀJ summed in different orders can differ in the last bit: make M exactly symmetric.
-        mass = 0.5 * (mass + mass.transpose());
         for e in &c.elements {
             force -= e.grad.transpose() * e.force(&q, &qd);
         }
@@ -188,7 +201,7 @@ impl Model {
         let thrust = c.motor.thrust * c.axis;
         let missile = &c.bodies[2].com;
         force += missile.jac.transpose() * thrust
-            - c.tube_point.jac.transpose() * (self.params.recoil * thrust);
+            - c.tube_jac.transpose() * (self.params.recoil * thrust);
         Equations { mass, force }
     }
 
@@ -249,5 +262,29 @@ impl Model {
             .map(|e| 0.5 * e.k * e.deflection(&q).powi(2))
             .sum();
         kinetic + gravity + elastic
+    }
+
+    /// The highest natural angular frequency of the loaded launcher at rest [rad/s]: the
+    /// square root of the largest eigenvalue of M⁻¹K, K = Σ k ∇λᵀ∇λ, on the coordinates that
+    /// are free while the missile is held.
+    pub fn fastest_mode(&self) -> f64 {
+        let x = self.initial_state();
+        let c = self.configuration(self.params.t_fire, &x, Phase::Held, &Inputs::default());
+        let mut eq = self.equations_of(&c, &x);
+        let mut k = Matrix4::zeros();
+        for e in &c.elements {
+            k += e.k * e.grad.transpose() * e.grad;
+        }
+        // Freeze x_r as in the held phase: unit mass, zero stiffness.
+        eq.mass.row_mut(X_R).fill(0.0);
+        eq.mass.column_mut(X_R).fill(0.0);
+        eq.mass[(X_R, X_R)] = 1.0;
+        let Some(chol) = eq.mass.cholesky() else {
+            return f64::NAN;
+        };
+        let l_inv = chol.l().try_inverse().unwrap_or_else(Matrix4::zeros);
+        let a = l_inv * k * l_inv.transpose();
+        let a = 0.5 * (a + a.transpose());
+        a.symmetric_eigenvalues().max().max(0.0).sqrt()
     }
 }

@@ -49,23 +49,31 @@ impl PointKin {
         }
     }
 
-    /// The point at distance d = `dist` along the direction of angle θ = `theta` from `self`,
-    /// where θ̇ = `theta_row`·q̇ and ḋ = `dist_row`·q̇ (both linear in q).
+    /// The point at distance `dist` along the direction of angle `theta` from `self`, where
+    /// the angle is a constant plus coordinate `theta_coord`, and the distance a constant,
+    /// plus coordinate `dist_coord` if given (a slider).
     pub fn along(
         &self,
         theta: f64,
-        theta_row: &Row,
+        theta_coord: usize,
         dist: f64,
-        dist_row: &Row,
+        dist_coord: Option<usize>,
         qd: &Vector4<f64>,
     ) -> Self {
         let u = direction(theta);
         let n = Vector2::new(-u.y, u.x);
-        let theta_dot = theta_row.dot(&qd.transpose());
-        let dist_dot = dist_row.dot(&qd.transpose());
+        let theta_dot = qd[theta_coord];
+        let dist_dot = dist_coord.map_or(0.0, |j| qd[j]);
+        let mut jac = self.jac;
+        let mut col = jac.column_mut(theta_coord);
+        col += dist * n;
+        if let Some(j) = dist_coord {
+            let mut col = jac.column_mut(j);
+            col += u;
+        }
         Self {
             r: self.r + dist * u,
-            jac: self.jac + u * dist_row + (dist * n) * theta_row,
+            jac,
             bias: self.bias + (2.0 * dist_dot * theta_dot) * n - (dist * theta_dot * theta_dot) * u,
         }
     }
@@ -77,11 +85,11 @@ impl PointKin {
 }
 
 /// A rigid body: mass and pitch inertia about its centre of mass, the centre's kinematics,
-/// and the row giving its angular velocity ω = `ang`·q̇.
+/// and the coordinate that is its pitch angle (plus a constant), so ω = q̇[ang].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Body {
     pub mass: f64,
     pub inertia: f64,
     pub com: PointKin,
-    pub ang: Row,
+    pub ang: usize,
 }

@@ -19,6 +19,11 @@ use nalgebra::SVector;
 pub const STATES: usize = 8;
 pub type State = SVector<f64, STATES>;
 
+/// Typical magnitudes of the state components in a launch (nominal values): displacements
+/// 0.1 m and angles 0.1 rad, the missile's travel 1 m; rates 1 m/s and 1 rad/s for the stand,
+/// 10 rad/s for the sight, 10 m/s for the missile.
+pub const STATE_SCALES: [f64; STATES] = [0.1, 0.1, 0.1, 1.0, 1.0, 1.0, 10.0, 10.0];
+
 /// Ground displacements and rates under the front (1) and rear (2) legs.
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Inputs {

@@ -97,8 +97,11 @@ impl Model {
         }
     }
 
-    /// A transition already due at (t, x), e.g. a thrust step that exceeds the stop reaction
-    /// at once: the first event function that is negative.
+    /// A transition due at (t, x): an event function at or below zero, to within a
+    /// tolerance of 1e-9 of its scale (the missile's travel, the static stop reaction), so
+    /// that an event located by an importer's root finder just short of zero still fires.
+    /// Coming back onto the stop also needs the missile to move backwards (at the release
+    /// it is on the stop at rest).
     pub fn due_transition(
         &self,
         t: f64,
@@ -106,10 +109,19 @@ impl Model {
         phase: Phase,
         inp: &Inputs,
     ) -> Option<Transition> {
+        const REL: f64 = 1e-9;
         let g = self.event_functions(t, x, phase, inp);
-        (0..EVENTS)
-            .find(|&i| g[i] < 0.0)
-            .and_then(|i| phase.transition(i))
+        let p = &self.params;
+        match phase {
+            Phase::Held if g[0] <= REL * self.preload.stop_reaction.abs() => {
+                Some(Transition::Release)
+            }
+            Phase::InTube if g[0] <= REL * p.missile_travel => Some(Transition::Exit),
+            Phase::InTube if g[1] <= REL * p.missile_travel && x[4 + X_R] < 0.0 => {
+                Some(Transition::Return)
+            }
+            _ => None,
+        }
     }
 
     /// The state right after a transition: positions and velocities are continuous, except

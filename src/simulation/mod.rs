@@ -7,9 +7,7 @@ use crate::model::phase::EVENTS;
 use crate::model::{
     ExitValues, Inputs, Model, Outputs, ParamError, Params, Phase, State, Transition, STATES,
 };
-use crate::solver::{
-    Direction, Dopri5, EventFunctions, OdeSystem, Outcome, SolverError, Stats, Tolerances,
-};
+use crate::solver::{Direction, Dopri5, EventFunctions, OdeSystem, SolverError, Stats, Tolerances};
 
 /// The model in one phase over one segment between thrust breakpoints, as the solver sees it.
 struct Segment<'a> {
@@ -59,6 +57,11 @@ pub struct Simulator {
     release_time: Option<f64>,
     exit: Option<ExitValues>,
     needs_restart: bool,
+    /// The event functions at the solver's current point.
+    g: [f64; EVENTS],
+    /// An event (index) or a breakpoint (None) at a time the solver has reached but the
+    /// communication has not.
+    pending: Option<(Option<usize>, f64)>,
 }
 
 impl Simulator {
@@ -66,9 +69,18 @@ impl Simulator {
     pub fn new(params: Params, rtol: f64, t0: f64) -> Result<Self, ParamError> {
         let model = Model::new(params)?;
         let x = model.initial_state();
+        let mut solver = Dopri5::new(Tolerances::relative(rtol), t0, x);
+        solver.set_scale(State::from(crate::model::STATE_SCALES));
+        // Explicit Runge-Kutta steps stay well inside the stability region of the stiffest
+        // mode (h ω = 1; the region reaches about 3.3 on the imaginary axis), so that a
+        // launcher at rest is not excited by steps at the stability limit.
+        let omega = model.fastest_mode();
+        if omega.is_finite() && omega > 0.0 {
+            solver.set_max_step(1.0 / omega);
+        }
         Ok(Self {
             model,
-            solver: Dopri5::new(Tolerances::relative(rtol), t0, x),
+            solver,
             phase: Phase::Held,
             inputs: Inputs::default(),
             t: t0,
@@ -76,6 +88,8 @@ impl Simulator {
             release_time: None,
             exit: None,
             needs_restart: true,
+            g: [1.0; EVENTS],
+            pending: None,
         })
     }
 
@@ -108,7 +122,7 @@ impl Simulator {
     pub fn set_inputs(&mut self, inputs: Inputs) {
         if inputs != self.inputs {
             self.inputs = inputs;
-            self.needs_restart = true;
+            self.restart_here();
         }
     }
 
@@ -116,7 +130,7 @@ impl Simulator {
     pub fn set_state(&mut self, phase: Phase, x: State) {
         self.phase = phase;
         self.x = x;
-        self.needs_restart = true;
+        self.restart_here();
     }
 
     /// The outputs at the current time.
@@ -136,11 +150,18 @@ impl Simulator {
     /// Model Exchange: the importer integrates and sets time and state directly.
     pub fn set_time(&mut self, t: f64) {
         self.t = t;
-        self.needs_restart = true;
+        self.restart_here();
     }
 
     pub fn set_continuous_state(&mut self, x: State) {
         self.x = x;
+        self.restart_here();
+    }
+
+    /// Drops what the solver computed beyond the current point: the next advance restarts
+    /// from (t, x).
+    fn restart_here(&mut self) {
+        self.pending = None;
         self.needs_restart = true;
     }
 
@@ -206,11 +227,15 @@ impl Simulator {
     }
 
     fn next_breakpoint(&self) -> f64 {
+        self.next_breakpoint_after(self.t)
+    }
+
+    fn next_breakpoint_after(&self, t: f64) -> f64 {
         self.model
             .schedule
             .breakpoints()
             .into_iter()
-            .filter(|&b| b > self.t)
+            .filter(|&b| b > t)
             .fold(f64::INFINITY, f64::min)
     }
 
@@ -227,18 +252,33 @@ impl Simulator {
     }
 
     /// Integrates to exactly `t_end`, through any breakpoints and phase changes on the way.
-    pub fn advance_to(&mut self, t_end: f64) -> Result<(), SolverError> {
-        if !(t_end.is_finite() && t_end >= self.t) {
+    pub fn advance_to(&mut self, t_out: f64) -> Result<(), SolverError> {
+        if !(t_out.is_finite() && t_out >= self.t) {
             return Err(SolverError::BadTarget {
                 t: self.t,
-                target: t_end,
+                target: t_out,
             });
         }
         loop {
-            let end = self.next_breakpoint();
+            // A breakpoint or an event the solver has reached: take it once we are there.
+            if let Some((index, te)) = self.pending {
+                if te > t_out {
+                    self.t = t_out;
+                    self.x = self.solver.interpolate(t_out);
+                    return Ok(());
+                }
+                self.t = te;
+                self.x = *self.solver.y();
+                self.pending = None;
+                if let Some(tr) = index.and_then(|i| self.phase.transition(i)) {
+                    self.apply(tr);
+                }
+                self.needs_restart = true;
+            }
             if self.needs_restart {
                 // Transitions already due here.
                 self.settle();
+                let end = self.next_breakpoint_after(self.t);
                 let seg = Segment {
                     model: &self.model,
                     phase: self.phase,
@@ -246,43 +286,38 @@ impl Simulator {
                     end,
                 };
                 self.solver.restart(&seg, self.t, self.x);
+                self.g = seg.events(self.t, &self.x);
                 self.needs_restart = false;
             }
-            if self.t >= t_end {
+            // Served from the last step's interpolant when it covers t_out.
+            if t_out <= self.solver.t() {
+                self.x = if t_out == self.solver.t() {
+                    *self.solver.y()
+                } else {
+                    self.solver.interpolate(t_out)
+                };
+                self.t = t_out;
                 return Ok(());
             }
-            let stop = end.min(t_end);
+            let hard = self.next_breakpoint_after(self.solver.t());
             let seg = Segment {
                 model: &self.model,
                 phase: self.phase,
                 inputs: &self.inputs,
-                end,
+                end: hard,
             };
-            let outcome = match self.solver.integrate(&seg, stop) {
-                Ok(o) => o,
+            let mut g = self.g;
+            match self.solver.step_events(&seg, hard, &mut g) {
+                Ok(Some((index, te))) => self.pending = Some((Some(index), te)),
+                Ok(None) if self.solver.t() == hard => self.pending = Some((None, hard)),
+                Ok(None) => {}
                 Err(e) => {
-                    // Keep the last accepted point, from which a restart is possible.
-                    self.t = self.solver.t();
-                    self.x = *self.solver.y();
+                    // The state at the last communication point stays; restart from it.
                     self.needs_restart = true;
                     return Err(e);
                 }
-            };
-            self.t = self.solver.t();
-            self.x = *self.solver.y();
-            match outcome {
-                Outcome::Reached => {
-                    if stop == end {
-                        self.needs_restart = true;
-                    }
-                }
-                Outcome::Event { index, .. } => {
-                    if let Some(tr) = self.phase.transition(index) {
-                        self.apply(tr);
-                    }
-                    self.needs_restart = true;
-                }
             }
+            self.g = g;
         }
     }
 }

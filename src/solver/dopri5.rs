@@ -64,6 +64,10 @@ pub struct Dopri5<const N: usize> {
     h_prev: f64,
     dense: [SVector<f64, N>; 5],
     err_old: f64,
+    /// The largest step allowed.
+    h_max: f64,
+    /// Per-component scale of the absolute tolerance (the components' nominal magnitudes).
+    scale: SVector<f64, N>,
     stats: Stats,
 }
 
@@ -86,7 +90,23 @@ impl<const N: usize> Dopri5<N> {
                 SVector::zeros(),
             ],
             err_old: 1e-4,
+            h_max: f64::INFINITY,
+            scale: SVector::repeat(1.0),
             stats: Stats::default(),
+        }
+    }
+
+    /// Scales the absolute tolerance per component: component i is measured against
+    /// atol·scale[i] + rtol·|y_i|.
+    pub fn set_scale(&mut self, scale: SVector<f64, N>) {
+        self.scale = scale;
+    }
+
+    /// Caps the step size (e.g. inside the stability region of the stiffest mode).
+    pub fn set_max_step(&mut self, h_max: f64) {
+        if h_max > 0.0 {
+            self.h_max = h_max;
+            self.h = self.h.min(h_max);
         }
     }
 
@@ -124,17 +144,17 @@ impl<const N: usize> Dopri5<N> {
             SVector::zeros(),
         ];
         self.err_old = 1e-4;
-        self.h = self.initial_step(sys);
+        self.h = self.initial_step(sys).min(self.h_max);
     }
 
-    fn weight(&self, a: f64, b: f64) -> f64 {
-        self.tol.atol + self.tol.rtol * a.abs().max(b.abs())
+    fn weight(&self, i: usize, a: f64, b: f64) -> f64 {
+        self.tol.atol * self.scale[i] + self.tol.rtol * a.abs().max(b.abs())
     }
 
     fn initial_step<S: OdeSystem<N>>(&mut self, sys: &S) -> f64 {
         let (mut d0, mut d1) = (0.0, 0.0);
         for i in 0..N {
-            let w = self.weight(self.y[i], self.y[i]);
+            let w = self.weight(i, self.y[i], self.y[i]);
             d0 += (self.y[i] / w).powi(2);
             d1 += (self.f[i] / w).powi(2);
         }
@@ -149,7 +169,7 @@ impl<const N: usize> Dopri5<N> {
         self.stats.rhs_evals += 1;
         let mut d2 = 0.0;
         for i in 0..N {
-            d2 += ((f1[i] - self.f[i]) / self.weight(self.y[i], self.y[i])).powi(2);
+            d2 += ((f1[i] - self.f[i]) / self.weight(i, self.y[i], self.y[i])).powi(2);
         }
         let d2 = (d2 / N as f64).sqrt() / h0;
         let h1 = if d1.max(d2) <= 1e-15 {
@@ -165,9 +185,10 @@ impl<const N: usize> Dopri5<N> {
         }
     }
 
-    /// Takes one accepted step, never past `t_stop`; reaching it lands on it exactly.
+    /// Takes one accepted step, never past `t_stop` (which may be +inf); reaching it lands
+    /// on it exactly.
     pub fn step<S: OdeSystem<N>>(&mut self, sys: &S, t_stop: f64) -> Result<(), SolverError> {
-        if !(t_stop.is_finite() && t_stop >= self.t) {
+        if t_stop.is_nan() || t_stop < self.t {
             return Err(SolverError::BadTarget {
                 t: self.t,
                 target: t_stop,
@@ -208,7 +229,7 @@ impl<const N: usize> Dopri5<N> {
             let e = h * (E1 * k1 + E3 * k3 + E4 * k4 + E5 * k5 + E6 * k6 + E7 * k7);
             let mut err = 0.0;
             for i in 0..N {
-                err += (e[i] / self.weight(y[i], y_new[i])).powi(2);
+                err += (e[i] / self.weight(i, y[i], y_new[i])).powi(2);
             }
             let err = (err / N as f64).sqrt();
             if !err.is_finite() || !y_new.iter().chain(k7.iter()).all(|v| v.is_finite()) {
@@ -237,7 +258,7 @@ impl<const N: usize> Dopri5<N> {
                 self.y = y_new;
                 self.f = k7;
                 // After a step shortened to land on t_stop, keep the longer proposal.
-                self.h = if last { h_next.max(self.h) } else { h_next };
+                self.h = if last { h_next.max(self.h) } else { h_next }.min(self.h_max);
                 self.stats.accepted += 1;
                 return Ok(());
             }

@@ -71,8 +71,49 @@ pub fn find_root(mut g: impl FnMut(f64) -> f64, a: f64, b: f64, ga: f64, gb: f64
 }
 
 impl<const N: usize> Dopri5<N> {
-    /// Integrates to exactly `t_end`, or until the first event, located on the interpolant
-    /// to about 1e-13 s. Call `restart` before the first call and after every event.
+    /// Takes one accepted step (never past `t_hard`) and looks for events in it: `g` holds
+    /// the event functions at the step's start and is updated to its end. On an event, the
+    /// earliest one located on the interpolant (to about 1e-13 s), the integrator is moved
+    /// to it and must be restarted before stepping on; the last step's interpolant stays
+    /// valid up to the event.
+    pub fn step_events<S, const NE: usize>(
+        &mut self,
+        sys: &S,
+        t_hard: f64,
+        g: &mut [f64; NE],
+    ) -> Result<Option<(usize, f64)>, SolverError>
+    where
+        S: OdeSystem<N> + EventFunctions<N, NE>,
+    {
+        let dirs = sys.directions();
+        self.step(sys, t_hard)?;
+        let g_new = sys.events(self.t(), self.y());
+        let (t0, t1) = self.last_step();
+        let mut first: Option<(usize, f64)> = None;
+        for i in 0..NE {
+            if dirs[i].crossed(g[i], g_new[i]) {
+                let tol = 1e-13 + 4.0 * f64::EPSILON * t1.abs();
+                let gi = |t: f64| sys.events(t, &self.interpolate(t))[i];
+                let tr = find_root(gi, t0, t1, g[i], g_new[i], tol);
+                if first.is_none_or(|(_, tf)| tr < tf) {
+                    first = Some((i, tr));
+                }
+            }
+        }
+        *g = g_new;
+        if let Some((_, t)) = first {
+            let y: SVector<f64, N> = if t == t1 {
+                *self.y()
+            } else {
+                self.interpolate(t)
+            };
+            self.truncate_at(t, y);
+        }
+        Ok(first)
+    }
+
+    /// Integrates to exactly `t_end`, or until the first event. Call `restart` before the
+    /// first call and after every event.
     pub fn integrate<S, const NE: usize>(
         &mut self,
         sys: &S,
@@ -87,33 +128,11 @@ impl<const N: usize> Dopri5<N> {
                 target: t_end,
             });
         }
-        let dirs = sys.directions();
-        let mut g_old = sys.events(self.t(), self.y());
+        let mut g = sys.events(self.t(), self.y());
         while self.t() < t_end {
-            self.step(sys, t_end)?;
-            let g_new = sys.events(self.t(), self.y());
-            let (t0, t1) = self.last_step();
-            let mut first: Option<(usize, f64)> = None;
-            for i in 0..NE {
-                if dirs[i].crossed(g_old[i], g_new[i]) {
-                    let tol = 1e-13 + 4.0 * f64::EPSILON * t1.abs();
-                    let g = |t: f64| sys.events(t, &self.interpolate(t))[i];
-                    let tr = find_root(g, t0, t1, g_old[i], g_new[i], tol);
-                    if first.is_none_or(|(_, tf)| tr < tf) {
-                        first = Some((i, tr));
-                    }
-                }
-            }
-            if let Some((index, t)) = first {
-                let y: SVector<f64, N> = if t == t1 {
-                    *self.y()
-                } else {
-                    self.interpolate(t)
-                };
-                self.truncate_at(t, y);
+            if let Some((index, t)) = self.step_events(sys, t_end, &mut g)? {
                 return Ok(Outcome::Event { index, t });
             }
-            g_old = g_new;
         }
         Ok(Outcome::Reached)
     }

@@ -29,11 +29,12 @@ pub struct Tolerances {
 }
 
 impl Tolerances {
-    /// The tolerances used for a relative tolerance alone (atol = rtol / 100).
+    /// The tolerances used for a relative tolerance alone: atol = rtol, to be scaled by each
+    /// component's nominal magnitude (see `Dopri5::set_scale`).
     pub fn relative(rtol: f64) -> Self {
         Self {
             rtol,
-            atol: rtol * 1e-2,
+            atol: rtol * 1.0,
         }
     }
 }
