@@ -10,7 +10,7 @@ use std::path::Path;
 use std::time::Instant;
 
 use fmi2::import::{Instance, Library};
-use shorad_launch::fmu::variables::{GUID, VARIABLES};
+use shorad_launch::fmu::variables::GUID;
 use shorad_launch::model::Params;
 use shorad_launch::simulation::Simulator;
 use shorad_launch::solver::Stats;
@@ -48,11 +48,8 @@ struct CapiFigures {
 /// 100 runs through the C API; per run 3000 fmi2DoStep, each followed by one fmi2GetReal of
 /// every Real output. Wall times are medians over the runs.
 fn capi_runs(lib: &Library, rtol: f64) -> Result<CapiFigures, String> {
-    let outs: Vec<u32> = VARIABLES
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == fmi2::Causality::Output && v.kind() == fmi2::VarKind::Real)
-        .map(|(i, _)| i as u32)
+    let outs: Vec<u32> = shorad_launch::fmu::variables::real_outputs()
+        .map(|(vr, _)| vr)
         .collect();
     let mut values = vec![0.0; outs.len()];
     let n = (STOP / H).round() as usize;

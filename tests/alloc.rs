@@ -108,11 +108,8 @@ fn no_allocation_in_do_step_and_get_set_through_the_c_api() {
     assert_eq!(setup(c, Some(3.0)), fmi2Status::fmi2OK);
     assert_eq!(enter_init(c), fmi2Status::fmi2OK);
     assert_eq!(exit_init(c), fmi2Status::fmi2OK);
-    let outs: Vec<u32> = shorad_launch::fmu::variables::VARIABLES
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == fmi2::Causality::Output && v.kind() == fmi2::VarKind::Real)
-        .map(|(i, _)| i as u32)
+    let outs: Vec<u32> = shorad_launch::fmu::variables::real_outputs()
+        .map(|(vr, _)| vr)
         .collect();
     let mut values = vec![0.0; outs.len()];
     let inputs = [vr("ground.y1"), vr("ground.v1")];

@@ -56,6 +56,37 @@ unsafe extern "C" fn print_log(
     );
 }
 
+/// A logger with the fixed arguments of fmi2CallbackLogger and the one message argument.
+pub type MessageLogger = unsafe extern "C" fn(
+    *mut c_void,
+    *const c_char,
+    fmi2Status,
+    *const c_char,
+    *const c_char,
+    *const c_char,
+);
+
+/// The variadic fmi2CallbackLogger for a six-argument function. Sound only for an FMU that
+/// calls its logger as `logger(env, name, status, category, "%s", message)`, as this
+/// project's does: on x86_64 and aarch64 Linux a variadic call passes these arguments in the
+/// same registers as a non-variadic one.
+pub fn callback_logger(f: MessageLogger) -> fmi2CallbackLogger {
+    // SAFETY: same fixed arguments; see above for the one variadic argument.
+    Some(unsafe {
+        std::mem::transmute::<
+            MessageLogger,
+            unsafe extern "C" fn(
+                *mut c_void,
+                *const c_char,
+                fmi2Status,
+                *const c_char,
+                *const c_char,
+                ...
+            ),
+        >(f)
+    })
+}
+
 /// The FMU library and the functions this driver uses.
 pub struct Library {
     handle: *mut c_void,
@@ -182,28 +213,7 @@ pub struct Instance<'a> {
 
 impl<'a> Instance<'a> {
     pub fn new(lib: &'a Library, name: &str, guid: &str) -> Result<Self, String> {
-        // SAFETY: a non-variadic function with the logger's fixed arguments plus the one
-        // message argument this FMU always passes (see print_log).
-        let logger: fmi2CallbackLogger = Some(unsafe {
-            std::mem::transmute::<
-                unsafe extern "C" fn(
-                    *mut c_void,
-                    *const c_char,
-                    fmi2Status,
-                    *const c_char,
-                    *const c_char,
-                    *const c_char,
-                ),
-                unsafe extern "C" fn(
-                    *mut c_void,
-                    *const c_char,
-                    fmi2Status,
-                    *const c_char,
-                    *const c_char,
-                    ...
-                ),
-            >(print_log)
-        });
+        let logger = callback_logger(print_log);
         let callbacks = fmi2CallbackFunctions {
             logger,
             allocateMemory: None,

@@ -488,6 +488,15 @@ pub fn variable(vr: u32) -> Option<&'static Variable> {
     VARIABLES.get(vr as usize)
 }
 
+/// The Real outputs: (value reference, variable), in table order.
+pub fn real_outputs() -> impl Iterator<Item = (u32, &'static Variable)> {
+    VARIABLES
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output && v.kind() == VarKind::Real)
+        .map(|(i, v)| (i as u32, v))
+}
+
 /// The value reference of the variable called `name`.
 pub fn value_reference(name: &str) -> Option<u32> {
     VARIABLES

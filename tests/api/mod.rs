@@ -63,29 +63,9 @@ impl Log {
     }
 
     pub fn callbacks(&self) -> fmi2CallbackFunctions {
-        // SAFETY: see `record`: same fixed arguments plus the one the FMU passes.
-        let logger = unsafe {
-            std::mem::transmute::<
-                unsafe extern "C" fn(
-                    *mut c_void,
-                    *const c_char,
-                    fmi2Status,
-                    *const c_char,
-                    *const c_char,
-                    *const c_char,
-                ),
-                unsafe extern "C" fn(
-                    *mut c_void,
-                    *const c_char,
-                    fmi2Status,
-                    *const c_char,
-                    *const c_char,
-                    ...
-                ),
-            >(record)
-        };
+        let logger = fmi2::import::callback_logger(record);
         fmi2CallbackFunctions {
-            logger: Some(logger),
+            logger,
             allocateMemory: None,
             freeMemory: None,
             stepFinished: None,
@@ -218,11 +198,8 @@ pub fn launch(log: &Log, name: &str, t_end: f64, h: f64) -> Vec<f64> {
     assert_eq!(setup(c, Some(t_end)), fmi2Status::fmi2OK);
     assert_eq!(enter_init(c), fmi2Status::fmi2OK);
     assert_eq!(exit_init(c), fmi2Status::fmi2OK);
-    let outs: Vec<u32> = shorad_launch::fmu::variables::VARIABLES
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == fmi2::Causality::Output && v.kind() == fmi2::VarKind::Real)
-        .map(|(i, _)| i as u32)
+    let outs: Vec<u32> = shorad_launch::fmu::variables::real_outputs()
+        .map(|(vr, _)| vr)
         .collect();
     let mut buf = vec![0.0; outs.len()];
     let mut all = Vec::new();

@@ -8,7 +8,7 @@ mod package;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use shorad_launch::fmu::variables::VARIABLES;
+use shorad_launch::fmu::variables::real_outputs;
 use shorad_launch::fmu::MODEL_IDENTIFIER;
 use shorad_launch::simulation::summary::{Summary, Trajectory};
 
@@ -60,12 +60,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (rtol, dt, stop) = (1e-10, 1e-4, 3.0);
     fmu.initialize(rtol, stop)?;
 
-    let outputs: Vec<(u32, &str)> = VARIABLES
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == fmi2::Causality::Output && v.kind() == fmi2::VarKind::Real)
-        .map(|(vr, v)| (vr as u32, v.name))
-        .collect();
+    let outputs: Vec<(u32, &str)> = real_outputs().map(|(vr, v)| (vr, v.name)).collect();
     let vrs: Vec<u32> = outputs.iter().map(|o| o.0).collect();
     let mut tr = Trajectory::new(dt, outputs.iter().map(|o| o.1.to_string()).collect());
     let mut values = vec![0.0; vrs.len()];
