@@ -45,39 +45,54 @@ struct CapiFigures {
     get_us: [f64; 3],
 }
 
-/// 100 runs through the C API; per run 3000 fmi2DoStep, each followed by one fmi2GetReal of
-/// every Real output. Wall times are medians over the runs.
-fn capi_runs(lib: &Library, rtol: f64) -> Result<CapiFigures, String> {
-    let outs: Vec<u32> = shorad_launch::fmu::variables::real_outputs()
-        .map(|(vr, _)| vr)
-        .collect();
+/// Runs through the C API; per run 3000 fmi2DoStep, each followed (`with_outputs`) by one
+/// fmi2GetReal of every Real output. `latencies` times every call (the wall time then
+/// includes the clock reads, so the wall times come from untimed runs).
+fn capi_run(
+    lib: &Library,
+    rtol: f64,
+    outs: &[u32],
+    with_outputs: bool,
+    latencies: Option<(&mut Vec<f64>, &mut Vec<f64>)>,
+) -> Result<f64, String> {
     let mut values = vec![0.0; outs.len()];
     let n = (STOP / H).round() as usize;
-    let (mut steps, mut gets) = (Vec::with_capacity(RUNS * n), Vec::with_capacity(RUNS * n));
-    let (mut walls, mut walls_out) = (Vec::new(), Vec::new());
-    for run in 0..2 * RUNS {
-        let with_outputs = run % 2 == 1;
-        let mut fmu = Instance::new(lib, "bench", GUID)?;
-        fmu.initialize(rtol, STOP)?;
-        let start = Instant::now();
-        for k in 1..=n {
-            let t0 = Instant::now();
-            fmu.step_to(k as f64 * H)?;
-            let t1 = Instant::now();
-            if with_outputs {
-                fmu.get_real(&outs, &mut values)?;
-                gets.push((Instant::now() - t1).as_secs_f64() * 1e6);
-            } else {
-                steps.push((t1 - t0).as_secs_f64() * 1e6);
+    let mut fmu = Instance::new(lib, "bench", GUID)?;
+    fmu.initialize(rtol, STOP)?;
+    let start = Instant::now();
+    match latencies {
+        None => {
+            for k in 1..=n {
+                fmu.step_to(k as f64 * H)?;
+                if with_outputs {
+                    fmu.get_real(outs, &mut values)?;
+                }
             }
         }
-        let wall = start.elapsed().as_secs_f64() * 1e3;
-        if with_outputs {
-            walls_out.push(wall);
-        } else {
-            walls.push(wall);
+        Some((steps, gets)) => {
+            for k in 1..=n {
+                let t0 = Instant::now();
+                fmu.step_to(k as f64 * H)?;
+                let t1 = Instant::now();
+                fmu.get_real(outs, &mut values)?;
+                let t2 = Instant::now();
+                steps.push((t1 - t0).as_secs_f64() * 1e6);
+                gets.push((t2 - t1).as_secs_f64() * 1e6);
+            }
         }
-        std::hint::black_box(&values);
+    }
+    std::hint::black_box(&values);
+    Ok(start.elapsed().as_secs_f64() * 1e3)
+}
+
+fn capi_runs(lib: &Library, rtol: f64) -> Result<CapiFigures, String> {
+    let outs: Vec<u32> = shorad_launch::fmu::variables::real_outputs().map(|(vr, _)| vr).collect();
+    let (mut steps, mut gets) = (Vec::new(), Vec::new());
+    let (mut walls, mut walls_out) = (Vec::new(), Vec::new());
+    for _ in 0..RUNS {
+        walls.push(capi_run(lib, rtol, &outs, false, None)?);
+        walls_out.push(capi_run(lib, rtol, &outs, true, None)?);
+        capi_run(lib, rtol, &outs, true, Some((&mut steps, &mut gets)))?;
     }
     for v in [&mut steps, &mut gets, &mut walls, &mut walls_out] {
         v.sort_by(f64::total_cmp);
@@ -129,7 +144,7 @@ fn main() {
             return;
         }
     };
-    println!("\n2. The packaged FMU through its C API (dlopen), {RUNS} runs of 3000 steps of {H} s each (medians; latencies over all steps):");
+    println!("\n2. The packaged FMU through its C API (dlopen), {RUNS} runs of 3000 steps of {H} s each (wall: medians of untimed runs; latencies: every call of further runs):");
     println!(
         "{:<7} {:>10} {:>11} {:>15} {:>11} {:>26} {:>24}",
         "rtol",
