@@ -51,7 +51,9 @@ def main():
 
     rows = []
     for rtol in (1e-6, 1e-9):
-        fmu_ms = capi[f"{rtol:.0e}".replace("e-0", "e-")]["wall_ms_with_outputs"]
+        figures = capi[f"{rtol:.0e}".replace("e-0", "e-")]
+        # The baseline gives the eight states on the grid: compare with the FMU giving them.
+        fmu_ms = figures["wall_ms_with_states"]
         t_sim, res = best_of(3, lambda: simulate_fmu(FMU, stop_time=3.0, output_interval=1e-3,
                                                       relative_tolerance=rtol, output=STATES))
         fmu_err = state_error(ref, {n: res[n] for n in STATES})
@@ -86,7 +88,7 @@ def main():
         rows.append((rtol, fmu_ms, fmu_err, t_sim * 1e3, t_loop * 1e3, srtol, t_sp * 1e3, sp_err))
 
     print("\nimporters and the scipy baseline (best of 3; 0-3 s, 1 ms communication steps):")
-    print(f"{'rtol':>6} {'FMU C API':>10} {'fmpy simulate':>14} {'fmpy FMU2Slave':>15} "
+    print(f"{'rtol':>6} {'FMU (states)':>10} {'fmpy simulate':>14} {'fmpy FMU2Slave':>15} "
           f"{'scipy RK45':>11} {'scipy rtol':>10} {'scipy/FMU':>10} {'err FMU':>9} {'err scipy':>9}")
     for rtol, fmu_ms, fmu_err, sim_ms, loop_ms, srtol, sp_ms, sp_err in rows:
         print(f"{rtol:>6.0e} {fmu_ms:>8.3f}ms {sim_ms:>12.1f}ms {loop_ms:>13.1f}ms {sp_ms:>9.1f}ms "

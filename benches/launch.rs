@@ -40,6 +40,7 @@ fn percentile(sorted: &[f64], p: f64) -> f64 {
 
 struct CapiFigures {
     wall_ms: f64,
+    wall_ms_with_states: f64,
     wall_ms_with_outputs: f64,
     step_us: [f64; 3],
     get_us: [f64; 3],
@@ -86,20 +87,34 @@ fn capi_run(
 }
 
 fn capi_runs(lib: &Library, rtol: f64) -> Result<CapiFigures, String> {
-    let outs: Vec<u32> = shorad_launch::fmu::variables::real_outputs().map(|(vr, _)| vr).collect();
+    let outs: Vec<u32> = shorad_launch::fmu::variables::real_outputs()
+        .map(|(vr, _)| vr)
+        .collect();
+    let states: Vec<u32> = shorad_launch::fmu::variables::STATES
+        .iter()
+        .map(|n| shorad_launch::fmu::variables::value_reference(n).expect("state"))
+        .collect();
     let (mut steps, mut gets) = (Vec::new(), Vec::new());
-    let (mut walls, mut walls_out) = (Vec::new(), Vec::new());
+    let (mut walls, mut walls_states, mut walls_out) = (Vec::new(), Vec::new(), Vec::new());
     for _ in 0..RUNS {
         walls.push(capi_run(lib, rtol, &outs, false, None)?);
+        walls_states.push(capi_run(lib, rtol, &states, true, None)?);
         walls_out.push(capi_run(lib, rtol, &outs, true, None)?);
         capi_run(lib, rtol, &outs, true, Some((&mut steps, &mut gets)))?;
     }
-    for v in [&mut steps, &mut gets, &mut walls, &mut walls_out] {
+    for v in [
+        &mut steps,
+        &mut gets,
+        &mut walls,
+        &mut walls_states,
+        &mut walls_out,
+    ] {
         v.sort_by(f64::total_cmp);
     }
     let dist = |v: &[f64]| [percentile(v, 0.5), percentile(v, 0.99), v[v.len() - 1]];
     Ok(CapiFigures {
         wall_ms: percentile(&walls, 0.5),
+        wall_ms_with_states: percentile(&walls_states, 0.5),
         wall_ms_with_outputs: percentile(&walls_out, 0.5),
         step_us: dist(&steps),
         get_us: dist(&gets),
@@ -113,7 +128,7 @@ fn main() {
         "{:<7} {:<15} {:>10} {:>11} {:>10} {:>9} {:>9}",
         "rtol", "outputs", "wall [ms]", "x realtime", "rhs evals", "accepted", "rejected"
     );
-    for rtol in [1e-6, 1e-9] {
+    for rtol in [1e-6, 1e-9, 1e-10] {
         for dt in [None, Some(H)] {
             let (mut best, mut stats) = (f64::INFINITY, Stats::default());
             for _ in 0..20 {
@@ -144,25 +159,27 @@ fn main() {
             return;
         }
     };
-    println!("\n2. The packaged FMU through its C API (dlopen), {RUNS} runs of 3000 steps of {H} s each (wall: medians of untimed runs; latencies: every call of further runs):");
+    println!("\n2. The packaged FMU through its C API (dlopen), {RUNS} runs of 3000 steps of {H} s each; wall [ms]: medians of untimed runs of fmi2DoStep alone, then each followed by fmi2GetReal of the 8 states or of all 22 Real outputs; latencies [us]: every call of further runs:");
     println!(
-        "{:<7} {:>10} {:>11} {:>15} {:>11} {:>26} {:>24}",
+        "{:<7} {:>10} {:>11} {:>14} {:>15} {:>11} {:>26} {:>24}",
         "rtol",
         "wall [ms]",
         "x realtime",
-        "+GetReal [ms]",
+        "+ 8 states",
+        "+ 22 outputs",
         "x realtime",
         "fmi2DoStep p50/p99/max us",
-        "fmi2GetReal p50/p99/max"
+        "GetReal(22) p50/p99/max"
     );
     let mut json = String::from("{");
     for rtol in [1e-6, 1e-9] {
         let f = capi_runs(&lib, rtol).expect("C API run");
         println!(
-            "{:<7.0e} {:>10.3} {:>11.0} {:>15.3} {:>11.0} {:>8.2} {:>7.2} {:>8.1} {:>8.2} {:>7.2} {:>7.1}",
+            "{:<7.0e} {:>10.3} {:>11.0} {:>14.3} {:>15.3} {:>11.0} {:>8.2} {:>7.2} {:>8.1} {:>8.2} {:>7.2} {:>7.1}",
             rtol,
             f.wall_ms,
             STOP * 1e3 / f.wall_ms,
+            f.wall_ms_with_states,
             f.wall_ms_with_outputs,
             STOP * 1e3 / f.wall_ms_with_outputs,
             f.step_us[0],
@@ -176,8 +193,8 @@ fn main() {
             json.push(',');
         }
         json += &format!(
-            "\"{rtol:e}\": {{\"wall_ms\": {}, \"wall_ms_with_outputs\": {}, \"step_p50_us\": {}, \"step_p99_us\": {}, \"step_max_us\": {}}}",
-            f.wall_ms, f.wall_ms_with_outputs, f.step_us[0], f.step_us[1], f.step_us[2]
+            "\"{rtol:e}\": {{\"wall_ms\": {}, \"wall_ms_with_states\": {}, \"wall_ms_with_outputs\": {}, \"step_p50_us\": {}, \"step_p99_us\": {}, \"step_max_us\": {}}}",
+            f.wall_ms, f.wall_ms_with_states, f.wall_ms_with_outputs, f.step_us[0], f.step_us[1], f.step_us[2]
         );
     }
     json.push('}');

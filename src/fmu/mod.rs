@@ -76,7 +76,12 @@ impl fmi2::Model for Launcher {
     }
 
     fn get_real(&mut self, vr: u32) -> Result<f64, String> {
-        match Self::var(vr)?.access {
+        let v = Self::var(vr)?;
+        // A continuous state is read from the state itself: no model evaluation needed.
+        if let (Some(i), Some(sim)) = (v.state, &self.sim) {
+            return Ok(sim.state()[i]);
+        }
+        match v.access {
             Access::Param(get, _) => Ok(get(&self.params)),
             Access::Input(get, _) => Ok(get(&self.inputs)),
             Access::Real(get) => Ok(get(self.outputs()?)),
