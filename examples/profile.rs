@@ -1,6 +1,7 @@
 //! A fixed workload for profiling (callgrind counts instructions repeatably):
 //! the default launch 0-3 s at 1 ms communication steps, rtol 1e-6, outputs read each step.
-//! Run: valgrind --tool=callgrind target/release/examples/profile
+//! Run: cargo build --profile profiling --example profile &&
+//!      valgrind --tool=callgrind target/profiling/examples/profile
 
 use shorad_launch::model::Params;
 use shorad_launch::simulation::Simulator;
