@@ -19,17 +19,37 @@ const STOP: f64 = 3.0;
 const H: f64 = 1e-3;
 const RUNS: usize = 100;
 
-fn library_run(rtol: f64, dt: Option<f64>) -> (f64, Stats) {
+/// How the library is driven: to the end at once, or in 1 ms steps reading the outputs,
+/// optionally with a ground heave input changed at every step.
+#[derive(Clone, Copy)]
+enum Drive {
+    AtEnd,
+    Steps,
+    StepsWithInput,
+}
+
+fn library_run(rtol: f64, drive: Drive) -> (f64, Stats) {
+    use shorad_launch::model::Inputs;
     let mut sim = Simulator::new(Params::default(), rtol, 0.0).expect("default parameters");
     let start = Instant::now();
-    match dt {
-        Some(dt) => {
-            for k in 1..=(STOP / dt).round() as usize {
-                sim.advance_to(k as f64 * dt).expect("step");
+    match drive {
+        Drive::AtEnd => sim.advance_to(STOP).expect("run"),
+        Drive::Steps | Drive::StepsWithInput => {
+            for k in 1..=(STOP / H).round() as usize {
+                let t = k as f64 * H;
+                if let Drive::StepsWithInput = drive {
+                    let w = 4.0 * std::f64::consts::PI;
+                    let (s, c) = (w * t).sin_cos();
+                    sim.set_inputs(Inputs {
+                        y1: 0.005 * (1.0 - c),
+                        v1: 0.005 * w * s,
+                        ..Inputs::default()
+                    });
+                }
+                sim.advance_to(t).expect("step");
                 std::hint::black_box(sim.outputs());
             }
         }
-        None => sim.advance_to(STOP).expect("run"),
     }
     (start.elapsed().as_secs_f64(), sim.stats())
 }
@@ -125,22 +145,26 @@ fn main() {
     println!("default RBS-70 launch, 0-{STOP} s");
     println!("\n1. Rust library (best of 20 runs):");
     println!(
-        "{:<7} {:<15} {:>10} {:>11} {:>10} {:>9} {:>9}",
+        "{:<7} {:<17} {:>10} {:>11} {:>10} {:>9} {:>9}",
         "rtol", "outputs", "wall [ms]", "x realtime", "rhs evals", "accepted", "rejected"
     );
     for rtol in [1e-6, 1e-9, 1e-10] {
-        for dt in [None, Some(H)] {
+        for drive in [Drive::AtEnd, Drive::Steps, Drive::StepsWithInput] {
             let (mut best, mut stats) = (f64::INFINITY, Stats::default());
             for _ in 0..20 {
-                let (t, s) = library_run(rtol, dt);
+                let (t, s) = library_run(rtol, drive);
                 if t < best {
                     (best, stats) = (t, s);
                 }
             }
             println!(
-                "{:<7.0e} {:<15} {:>10.3} {:>11.0} {:>10} {:>9} {:>9}",
+                "{:<7.0e} {:<17} {:>10.3} {:>11.0} {:>10} {:>9} {:>9}",
                 rtol,
-                dt.map_or("at 3 s only".to_string(), |d| format!("every {d} s")),
+                match drive {
+                    Drive::AtEnd => "at 3 s only",
+                    Drive::Steps => "every 1 ms",
+                    Drive::StepsWithInput => "1 ms, input/step",
+                },
                 best * 1e3,
                 STOP / best,
                 stats.rhs_evals,

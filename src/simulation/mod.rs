@@ -62,6 +62,8 @@ pub struct Simulator {
     /// An event (index) or a breakpoint (None) at a time the solver has reached but the
     /// communication has not.
     pending: Option<(Option<usize>, f64)>,
+    /// Restart with the step size reached so far (after an input change only).
+    keep_step: bool,
 }
 
 impl Simulator {
@@ -90,6 +92,7 @@ impl Simulator {
             needs_restart: true,
             g: [1.0; EVENTS],
             pending: None,
+            keep_step: false,
         })
     }
 
@@ -123,6 +126,8 @@ impl Simulator {
         if inputs != self.inputs {
             self.inputs = inputs;
             self.restart_here();
+            // The dynamics are unchanged but for the forcing: keep the step size.
+            self.keep_step = true;
         }
     }
 
@@ -163,6 +168,7 @@ impl Simulator {
     fn restart_here(&mut self) {
         self.pending = None;
         self.needs_restart = true;
+        self.keep_step = false;
     }
 
     /// dx/dt now.
@@ -285,7 +291,12 @@ impl Simulator {
                     inputs: &self.inputs,
                     end,
                 };
-                self.solver.restart(&seg, self.t, self.x);
+                if self.keep_step {
+                    self.solver.resume(&seg, self.t, self.x);
+                } else {
+                    self.solver.restart(&seg, self.t, self.x);
+                }
+                self.keep_step = false;
                 self.g = seg.events(self.t, &self.x);
                 self.needs_restart = false;
             }

@@ -130,6 +130,23 @@ impl<const N: usize> Dopri5<N> {
     /// Starts afresh at (t, y), e.g. after an event changed the equations: evaluates y'
     /// and chooses the first step size (Hairer's starting-step heuristic).
     pub fn restart<S: OdeSystem<N>>(&mut self, sys: &S, t: f64, y: SVector<f64, N>) {
+        self.start_at(sys, t, y);
+        self.h = self.initial_step(sys).min(self.h_max);
+    }
+
+    /// Starts again at (t, y) like `restart`, but keeps the step size reached so far (for a
+    /// change of the forcing that leaves the dynamics' time scales alone).
+    pub fn resume<S: OdeSystem<N>>(&mut self, sys: &S, t: f64, y: SVector<f64, N>) {
+        let h = self.h;
+        self.start_at(sys, t, y);
+        self.h = if h > 0.0 && h.is_finite() {
+            h.min(self.h_max)
+        } else {
+            self.initial_step(sys).min(self.h_max)
+        };
+    }
+
+    fn start_at<S: OdeSystem<N>>(&mut self, sys: &S, t: f64, y: SVector<f64, N>) {
         self.t = t;
         self.y = y;
         self.f = sys.rhs(t, &y);
@@ -144,7 +161,6 @@ impl<const N: usize> Dopri5<N> {
             SVector::zeros(),
         ];
         self.err_old = 1e-4;
-        self.h = self.initial_step(sys).min(self.h_max);
     }
 
     fn weight(&self, i: usize, a: f64, b: f64) -> f64 {
