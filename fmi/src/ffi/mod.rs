@@ -9,6 +9,12 @@
 #![allow(clippy::missing_safety_doc)] // the module's # Safety section covers every function
 #![allow(non_upper_case_globals)] // the C names of the FMI constants
 
+mod exchange;
+mod states;
+
+pub use exchange::*;
+pub use states::*;
+
 use std::ffi::{c_char, c_int, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -16,12 +22,11 @@ use crate::instance::Instance;
 use crate::logging::{Logger, LOG_ERROR, LOG_WARNING};
 use crate::machine::{Call, Interface, State};
 use crate::model::Model;
-use crate::snapshot::{decode, encode, Snapshot};
 use crate::types::*;
 
 use fmi2Status::*;
 
-type Outcome = Result<fmi2Status, String>;
+pub(crate) type Outcome = Result<fmi2Status, String>;
 
 fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
     p.downcast_ref::<&str>()
@@ -32,7 +37,7 @@ fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
 
 /// Runs `f` on the instance behind `c` if `call` is allowed in its state; logs and records
 /// any failure or panic.
-unsafe fn with<M: Model>(
+pub(crate) unsafe fn with<M: Model>(
     c: fmi2Component,
     call: &Call,
     f: impl FnOnce(&mut Instance<M>) -> Outcome,
@@ -65,12 +70,12 @@ unsafe fn with<M: Model>(
     }
 }
 
-fn ok(r: Result<(), String>) -> Outcome {
+pub(crate) fn ok(r: Result<(), String>) -> Outcome {
     r.map(|()| fmi2OK)
 }
 
 /// A slice from a C array; NULL is allowed only with n = 0.
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
     if n == 0 {
         return Ok(&[]);
     }
@@ -86,7 +91,11 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Str
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
 }
 
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+pub(crate) unsafe fn slice_mut<'a, T>(
+    p: *mut T,
+    n: usize,
+    what: &str,
+) -> Result<&'a mut [T], String> {
     if n == 0 {
         return Ok(&mut []);
     }
@@ -103,7 +112,7 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
 }
 
-unsafe fn out<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T, String> {
+pub(crate) unsafe fn out<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T, String> {
     // SAFETY: forwarded contract: one writable element.
     unsafe { slice_mut(p, 1, what) }.map(|s| &mut s[0])
 }
@@ -316,128 +325,6 @@ pub unsafe fn set_string<M: Model>(
     }
 }
 
-/// The snapshot behind an fmi2FMUstate, checked.
-unsafe fn snapshot<'a, M: Model>(s: fmi2FMUstate) -> Result<&'a mut Snapshot<M>, String> {
-    if s.is_null() {
-        return Err("FMUstate is NULL".into());
-    }
-    if !(s as *const Snapshot<M>).is_aligned() {
-        return Err("FMUstate is not a state of this FMU".into());
-    }
-    // SAFETY: non-NULL and aligned; by the FMI contract an FMUstate passed in was made by
-    // fmi2GetFMUstate or fmi2DeSerializeFMUstate of this FMU and not freed. The magic check
-    // catches states freed through fmi2FreeFMUstate.
-    let snap = unsafe { &mut *(s as *mut Snapshot<M>) };
-    if snap.is_valid() {
-        Ok(snap)
-    } else {
-        Err("FMUstate is not a valid state of this FMU (freed, or foreign)".into())
-    }
-}
-
-pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-    // SAFETY: forwarded FMI contract for c and s.
-    unsafe {
-        with::<M>(c, &Call::GET_FMU_STATE, |inst| {
-            let slot = out(s, "FMUstate")?;
-            if slot.is_null() {
-                *slot = Box::into_raw(Box::new(inst.snapshot())) as fmi2FMUstate;
-            } else {
-                *snapshot::<M>(*slot)? = inst.snapshot();
-            }
-            Ok(fmi2OK)
-        })
-    }
-}
-
-pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
-    // SAFETY: forwarded FMI contract for c and s.
-    unsafe {
-        with::<M>(c, &Call::SET_FMU_STATE, |inst| {
-            let snap = snapshot::<M>(s)?;
-            inst.restore(snap)?;
-            Ok(fmi2OK)
-        })
-    }
-}
-
-pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-    // SAFETY: forwarded FMI contract for c and s.
-    unsafe {
-        with::<M>(c, &Call::FREE_FMU_STATE, |_| {
-            let slot = out(s, "FMUstate")?;
-            if slot.is_null() {
-                return Ok(fmi2OK);
-            }
-            snapshot::<M>(*slot)?.invalidate();
-            // SAFETY: *slot came from Box::into_raw of a Snapshot<M> and is freed once here.
-            drop(Box::from_raw(*slot as *mut Snapshot<M>));
-            *slot = std::ptr::null_mut();
-            Ok(fmi2OK)
-        })
-    }
-}
-
-pub unsafe fn serialized_fmu_state_size<M: Model>(
-    c: fmi2Component,
-    s: fmi2FMUstate,
-    size: *mut usize,
-) -> fmi2Status {
-    // SAFETY: forwarded FMI contract for c, s and size.
-    unsafe {
-        with::<M>(c, &Call::SERIALIZED_FMU_STATE_SIZE, |_| {
-            let snap = snapshot::<M>(s)?;
-            *out(size, "size")? = encode(snap).len();
-            Ok(fmi2OK)
-        })
-    }
-}
-
-pub unsafe fn serialize_fmu_state<M: Model>(
-    c: fmi2Component,
-    s: fmi2FMUstate,
-    bytes: *mut fmi2Byte,
-    size: usize,
-) -> fmi2Status {
-    // SAFETY: forwarded FMI contract for c, s and the buffer of size bytes.
-    unsafe {
-        with::<M>(c, &Call::SERIALIZE_FMU_STATE, |_| {
-            let data = encode(snapshot::<M>(s)?);
-            if size < data.len() {
-                return Err(format!(
-                    "buffer of {size} bytes is too small for the serialized state of {} bytes",
-                    data.len()
-                ));
-            }
-            let buf = slice_mut(bytes as *mut u8, size, "serializedState")?;
-            buf[..data.len()].copy_from_slice(&data);
-            Ok(fmi2OK)
-        })
-    }
-}
-
-pub unsafe fn deserialize_fmu_state<M: Model>(
-    c: fmi2Component,
-    bytes: *const fmi2Byte,
-    size: usize,
-    s: *mut fmi2FMUstate,
-) -> fmi2Status {
-    // SAFETY: forwarded FMI contract for c, the buffer of size bytes and s.
-    unsafe {
-        with::<M>(c, &Call::DESERIALIZE_FMU_STATE, |_| {
-            let data = slice(bytes as *const u8, size, "serializedState")?;
-            let slot = out(s, "FMUstate")?;
-            let snap = decode::<M>(data)?;
-            if slot.is_null() {
-                *slot = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
-            } else {
-                *snapshot::<M>(*slot)? = snap;
-            }
-            Ok(fmi2OK)
-        })
-    }
-}
-
 pub unsafe fn do_step<M: Model>(
     c: fmi2Component,
     t: fmi2Real,
@@ -540,114 +427,4 @@ pub unsafe fn unsupported<M: Model>(c: fmi2Component, call: &Call, reason: &str)
     let inst = unsafe { &mut *(c as *mut Instance<M>) };
     let _ = catch_unwind(AssertUnwindSafe(|| inst.fail(call, reason)));
     fmi2Error
-}
-
-pub unsafe fn get_directional_derivative<M: Model>(
-    c: fmi2Component,
-    unknown: *const fmi2ValueReference,
-    n_unknown: usize,
-    known: *const fmi2ValueReference,
-    n_known: usize,
-    dv_known: *const fmi2Real,
-    dv_unknown: *mut fmi2Real,
-) -> fmi2Status {
-    // SAFETY: forwarded FMI contract for c and the four arrays with their lengths.
-    unsafe {
-        with::<M>(c, &Call::GET_DIRECTIONAL_DERIVATIVE, |inst| {
-            let u = slice(unknown, n_unknown, "vUnknown_ref")?;
-            let k = slice(known, n_known, "vKnown_ref")?;
-            let dk = slice(dv_known, n_known, "dvKnown")?;
-            let du = slice_mut(dv_unknown, n_unknown, "dvUnknown")?;
-            ok(inst.directional_derivative(u, k, dk, du))
-        })
-    }
-}
-
-macro_rules! me_simple {
-    ($($fn:ident, $call:ident, $method:ident;)*) => {$(
-        pub unsafe fn $fn<M: Model>(c: fmi2Component) -> fmi2Status {
-            // SAFETY: forwarded FMI contract for c.
-            unsafe { with::<M>(c, &Call::$call, |inst| ok(inst.$method())) }
-        }
-    )*};
-}
-
-me_simple! {
-    enter_event_mode, ENTER_EVENT_MODE, enter_event_mode;
-    enter_continuous_time_mode, ENTER_CONTINUOUS_TIME_MODE, enter_continuous_time_mode;
-}
-
-pub unsafe fn new_discrete_states<M: Model>(
-    c: fmi2Component,
-    info: *mut fmi2EventInfo,
-) -> fmi2Status {
-    // SAFETY: forwarded FMI contract for c and info.
-    unsafe {
-        with::<M>(c, &Call::NEW_DISCRETE_STATES, |inst| {
-            let slot = out(info, "fmi2eventInfo")?;
-            let e = inst.new_discrete_states()?;
-            *slot = fmi2EventInfo {
-                newDiscreteStatesNeeded: e.new_discrete_states_needed as fmi2Boolean,
-                terminateSimulation: e.terminate_simulation as fmi2Boolean,
-                nominalsOfContinuousStatesChanged: e.nominals_changed as fmi2Boolean,
-                valuesOfContinuousStatesChanged: e.values_changed as fmi2Boolean,
-                nextEventTimeDefined: e.next_event_time.is_some() as fmi2Boolean,
-                nextEventTime: e.next_event_time.unwrap_or(0.0),
-            };
-            Ok(fmi2OK)
-        })
-    }
-}
-
-pub unsafe fn completed_integrator_step<M: Model>(
-    c: fmi2Component,
-    _no_set_prior: fmi2Boolean,
-    enter_event_mode: *mut fmi2Boolean,
-    terminate: *mut fmi2Boolean,
-) -> fmi2Status {
-    // SAFETY: forwarded FMI contract for c and the two flags.
-    unsafe {
-        with::<M>(c, &Call::COMPLETED_INTEGRATOR_STEP, |_| {
-            let e = out(enter_event_mode, "enterEventMode")?;
-            let t = out(terminate, "terminateSimulation")?;
-            // Every event of the model is a state or time event: no step events.
-            *e = fmi2False;
-            *t = fmi2False;
-            Ok(fmi2OK)
-        })
-    }
-}
-
-pub unsafe fn set_time<M: Model>(c: fmi2Component, t: fmi2Real) -> fmi2Status {
-    // SAFETY: forwarded FMI contract for c.
-    unsafe { with::<M>(c, &Call::SET_TIME, |inst| ok(inst.set_time(t))) }
-}
-
-pub unsafe fn set_continuous_states<M: Model>(
-    c: fmi2Component,
-    x: *const fmi2Real,
-    n: usize,
-) -> fmi2Status {
-    // SAFETY: forwarded FMI contract for c and the array of n states.
-    unsafe {
-        with::<M>(c, &Call::SET_CONTINUOUS_STATES, |inst| {
-            ok(inst.set_continuous_states(slice(x, n, "x")?))
-        })
-    }
-}
-
-macro_rules! me_vector {
-    ($($fn:ident, $call:ident, $method:ident, $what:literal;)*) => {$(
-        pub unsafe fn $fn<M: Model>(c: fmi2Component, v: *mut fmi2Real, n: usize) -> fmi2Status {
-            // SAFETY: forwarded FMI contract for c and the array of n values.
-            unsafe { with::<M>(c, &Call::$call, |inst| ok(inst.$method(slice_mut(v, n, $what)?))) }
-        }
-    )*};
-}
-
-me_vector! {
-    get_derivatives, GET_DERIVATIVES, derivatives, "derivatives";
-    get_event_indicators, GET_EVENT_INDICATORS, event_indicators, "eventIndicators";
-    get_continuous_states, GET_CONTINUOUS_STATES, continuous_states, "x";
-    get_nominals_of_continuous_states, GET_NOMINALS_OF_CONTINUOUS_STATES, nominals, "x_nominal";
 }
