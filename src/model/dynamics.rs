@@ -95,20 +95,22 @@ impl Model {
             None,
             &qd,
         );
-        let psi = p.elevation + q[PHI_V];
-        let missile = hinge.along(psi, PHI_V, q[X_R], Some(X_R), &qd);
-        // The tube's material point at S_r moves with the tube but does not slide: its
-        // Jacobian is the missile's without the sliding column (∂r_r/∂x_r = e).
-        let axis = Vector2::new(missile.jac[(0, X_R)], missile.jac[(1, X_R)]);
-        let tube_jac = missile.jac - axis * unit_row(X_R);
-        let motor = if phase.carries_missile() {
-            self.schedule.at(t)
+        // The missile, and the tube's material point at S_r: it moves with the tube but does
+        // not slide, so its Jacobian is the missile's without the sliding column (∂r_r/∂x_r = e).
+        // After the exit there is no missile: nothing to compute.
+        let (missile, axis, tube_jac, motor) = if phase.carries_missile() {
+            let psi = p.elevation + q[PHI_V];
+            let missile = hinge.along(psi, PHI_V, q[X_R], Some(X_R), &qd);
+            let axis = Vector2::new(missile.jac[(0, X_R)], missile.jac[(1, X_R)]);
+            let tube_jac = missile.jac - axis * unit_row(X_R);
+            (missile, axis, tube_jac, self.schedule.at(t))
         } else {
-            MotorState {
+            let none = MotorState {
                 thrust: 0.0,
                 mass: 0.0,
                 inertia: 0.0,
-            }
+            };
+            (hinge, Vector2::zeros(), Jacobian::zeros(), none)
         };
         let leg = |k, c, grad: Row, lambda0, offset, offset_rate| SpringDamper {
             k,
@@ -177,31 +179,38 @@ impl Model {
         let gravity = Vector2::new(0.0, -self.params.g);
         let mut mass = Matrix4::zeros();
         let mut force = Vector4::zeros();
-        // M = Σ_bodies m JᵀJ (on and above the diagonal, mirrored, so M is exactly symmetric)
-        // plus each body's inertia on its angle's diagonal entry.
-        for i in 0..4 {
-            for j in i..4 {
-                let mut m_ij = 0.0;
-                for b in &c.bodies {
-                    let jac = &b.com.jac;
-                    m_ij += b.mass * (jac[(0, i)] * jac[(0, j)] + jac[(1, i)] * jac[(1, j)]);
-                }
-                mass[(i, j)] = m_ij;
-                mass[(j, i)] = m_ij;
-            }
-        }
+        // M = Σ_bodies m JᵀJ (on and above the diagonal, then mirrored, so M is exactly
+        // symmetric) plus each body's inertia on its angle's diagonal entry. A body without
+        // mass (the missile after the exit) contributes nothing.
         for b in &c.bodies {
+            if b.mass == 0.0 {
+                continue;
+            }
+            let jac = &b.com.jac;
+            for i in 0..4 {
+                for j in i..4 {
+                    mass[(i, j)] +=
+                        b.mass * (jac[(0, i)] * jac[(0, j)] + jac[(1, i)] * jac[(1, j)]);
+                }
+            }
             mass[(b.ang, b.ang)] += b.inertia;
-            force += b.com.jac.transpose() * (b.mass * (gravity - b.com.bias));
+            force += jac.transpose() * (b.mass * (gravity - b.com.bias));
+        }
+        for i in 0..4 {
+            for j in 0..i {
+                mass[(i, j)] = mass[(j, i)];
+            }
         }
         for e in &c.elements {
             force -= e.grad.transpose() * e.force(&q, &qd);
         }
         // +P e on the missile at S_r, −ρ P e on the tube point coinciding with S_r.
-        let thrust = c.motor.thrust * c.axis;
-        let missile = &c.bodies[2].com;
-        force += missile.jac.transpose() * thrust
-            - c.tube_jac.transpose() * (self.params.recoil * thrust);
+        if c.motor.thrust != 0.0 {
+            let thrust = c.motor.thrust * c.axis;
+            let missile = &c.bodies[2].com;
+            force += missile.jac.transpose() * thrust
+                - c.tube_jac.transpose() * (self.params.recoil * thrust);
+        }
         Equations { mass, force }
     }
 
