@@ -83,6 +83,7 @@ pub fn split(x: &State) -> (Vector4<f64>, Vector4<f64>) {
 
 impl Model {
     /// Bodies, spring-dampers and thrust at time `t` in state `x`.
+    #[inline]
     pub fn configuration(&self, t: f64, x: &State, phase: Phase, inp: &Inputs) -> Configuration {
         let p = &self.params;
         let (q, qd) = split(x);
@@ -174,6 +175,7 @@ impl Model {
     }
 
     /// Assembles M and f from the configuration.
+    #[inline]
     pub fn equations_of(&self, c: &Configuration, x: &State) -> Equations {
         let (q, qd) = split(x);
         let gravity = Vector2::new(0.0, -self.params.g);
