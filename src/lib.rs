@@ -2,7 +2,7 @@
 //! as an FMI 2.0 FMU.
 //!
 //! - [`model`]: the physics (MODEL.md), knowing nothing of FMI;
-//! - [`solver`]: an embedded Dormand-Prince 5(4) with dense output and event location;
+//! - [`solver`]: an embedded Tsitouras 5(4) Runge-Kutta with dense output and event location;
 //! - [`simulation`]: the launch run by the solver: phases, events, outputs;
 
 pub mod fmu;

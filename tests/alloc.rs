@@ -9,7 +9,7 @@ use std::cell::Cell;
 use nalgebra::SVector;
 use shorad_launch::model::Params;
 use shorad_launch::simulation::Simulator;
-use shorad_launch::solver::{Direction, Dopri5, EventFunctions, OdeSystem, Outcome, Tolerances};
+use shorad_launch::solver::{Direction, EventFunctions, OdeSystem, Outcome, Tolerances, Tsit5};
 
 struct Counting;
 
@@ -62,7 +62,7 @@ impl EventFunctions<2, 1> for Ball {
 fn no_allocation_while_stepping() {
     // The solver with events: 10,000 steps, an event every few.
     let y0 = SVector::<f64, 2>::new(1.0, 0.0);
-    let mut s = Dopri5::new(Tolerances::relative(1e-8), 0.0, y0);
+    let mut s = Tsit5::new(Tolerances::relative(1e-8), 0.0, y0);
     s.restart(&Ball, 0.0, y0);
     let before = allocations();
     let (mut steps, mut events) = (0u64, 0u64);

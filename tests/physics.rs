@@ -7,7 +7,7 @@ use common::Rng;
 use nalgebra::{Matrix4, Vector4};
 use shorad_launch::model::{Inputs, Model, Params, Phase, State, PARAMS};
 use shorad_launch::simulation::Simulator;
-use shorad_launch::solver::{Dopri5, OdeSystem, Tolerances};
+use shorad_launch::solver::{OdeSystem, Tolerances, Tsit5};
 
 fn state(q: [f64; 4], qd: [f64; 4]) -> State {
     let mut x = State::zeros();
@@ -192,7 +192,7 @@ fn energy_is_conserved_without_damping_and_thrust() {
         .unwrap();
         let sys = Free { model: &model };
         let x0s = state([0.02, -0.05, 0.1, x0], [0.3, 1.0, -3.0, 12.0]);
-        let mut s = Dopri5::new(
+        let mut s = Tsit5::new(
             Tolerances {
                 rtol: 1e-10,
                 atol: 1e-12,

@@ -2,7 +2,7 @@
 
 use nalgebra::SVector;
 use shorad_launch::solver::{
-    find_root, Direction, Dopri5, EventFunctions, OdeSystem, Outcome, SolverError, Tolerances,
+    find_root, Direction, EventFunctions, OdeSystem, Outcome, SolverError, Tolerances, Tsit5,
 };
 
 type V2 = SVector<f64, 2>;
@@ -12,14 +12,6 @@ struct Rational;
 impl OdeSystem<2> for Rational {
     fn rhs(&self, t: f64, y: &V2) -> V2 {
         V2::new(-2.0 * t * y[0] * y[0], y[0])
-    }
-}
-
-/// y' = y cos t: y = exp(sin t); z' = -z y: z = exp(-∫exp(sin t)) (only y is checked).
-struct Periodic;
-impl OdeSystem<2> for Periodic {
-    fn rhs(&self, t: f64, y: &V2) -> V2 {
-        V2::new(y[0] * t.cos(), -y[1] * y[0])
     }
 }
 
@@ -45,26 +37,26 @@ fn tol(rtol: f64) -> Tolerances {
 
 #[test]
 fn observed_order_is_five() {
+    // x'' = -x over [0, 20] (x = sin t): global error at the end for n fixed steps.
     let err = |n: usize| {
-        let y0 = V2::new(1.0, 1.0);
-        let mut s = Dopri5::new(tol(1e-6), 0.0, y0);
-        s.restart(&Periodic, 0.0, y0);
-        let h = 4.0 / n as f64;
+        let y0 = V2::new(0.0, 1.0);
+        let mut s = Tsit5::new(tol(1e-6), 0.0, y0);
+        s.restart(&Oscillator, 0.0, y0);
+        let h = 20.0 / n as f64;
         for _ in 0..n {
-            s.fixed_step(&Periodic, h).unwrap();
+            s.fixed_step(&Oscillator, h).unwrap();
         }
-        (s.y()[0] - s.t().sin().exp()).abs()
+        ((s.y()[0] - s.t().sin()).powi(2) + (s.y()[1] - s.t().cos()).powi(2)).sqrt()
     };
-    let errors: Vec<f64> = [40, 80, 160].iter().map(|&n| err(n)).collect();
-    for w in errors.windows(2) {
-        let order = (w[0] / w[1]).log2();
+    let errors: Vec<f64> = [200, 400, 800, 1600].iter().map(|&n| err(n)).collect();
+    let orders: Vec<f64> = errors.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
+    for (w, order) in errors.windows(2).zip(&orders) {
         println!(
             "errors {:.3e} -> {:.3e}: observed order {order:.3}",
             w[0], w[1]
         );
     }
-    for w in errors.windows(2) {
-        let order = (w[0] / w[1]).log2();
+    for order in orders {
         assert!((order - 5.0).abs() < 0.3, "observed order {order}");
     }
 }
@@ -73,7 +65,7 @@ fn observed_order_is_five() {
 fn dense_output_is_fourth_order_between_steps() {
     let err = |n: usize| {
         let y0 = V2::new(1.0, 0.0);
-        let mut s = Dopri5::new(tol(1e-6), 0.0, y0);
+        let mut s = Tsit5::new(tol(1e-6), 0.0, y0);
         s.restart(&Rational, 0.0, y0);
         let h = 2.0 / n as f64;
         let mut worst: f64 = 0.0;
@@ -96,7 +88,7 @@ fn dense_output_is_fourth_order_between_steps() {
 fn adaptive_error_follows_tolerance_and_lands_on_stop_time() {
     for rtol in [1e-4, 1e-7, 1e-10] {
         let y0 = V2::new(1.0, 0.0);
-        let mut s = Dopri5::new(tol(rtol), 0.0, y0);
+        let mut s = Tsit5::new(tol(rtol), 0.0, y0);
         s.restart(&Rational, 0.0, y0);
         let t_end = 3.0;
         while s.t() < t_end {
@@ -112,7 +104,7 @@ fn adaptive_error_follows_tolerance_and_lands_on_stop_time() {
 #[test]
 fn event_time_is_located_to_1e_10() {
     let y0 = V2::new(0.0, 1.0);
-    let mut s = Dopri5::new(tol(1e-12), 0.0, y0);
+    let mut s = Tsit5::new(tol(1e-12), 0.0, y0);
     s.restart(&Oscillator, 0.0, y0);
     let out = s.integrate(&Oscillator, 2.0).unwrap();
     let Outcome::Event { index, t } = out else {
@@ -134,7 +126,7 @@ fn event_time_is_located_to_1e_10() {
         o => panic!("{o:?}"),
     }
     // Reaching the stop time when no event lies before it.
-    let mut s = Dopri5::new(tol(1e-12), 0.0, y0);
+    let mut s = Tsit5::new(tol(1e-12), 0.0, y0);
     s.restart(&Oscillator, 0.0, y0);
     assert_eq!(s.integrate(&Oscillator, 0.3).unwrap(), Outcome::Reached);
     assert_eq!(s.t(), 0.3);
@@ -166,7 +158,7 @@ impl OdeSystem<1> for NanAfter {
 #[test]
 fn failures_are_typed_errors() {
     let y0 = SVector::<f64, 1>::new(1.0);
-    let mut s = Dopri5::new(tol(1e-8), 0.0, y0);
+    let mut s = Tsit5::new(tol(1e-8), 0.0, y0);
     s.restart(&Blowup, 0.0, y0);
     let mut r = Ok(());
     while r.is_ok() && s.t() < 2.0 {
@@ -181,7 +173,7 @@ fn failures_are_typed_errors() {
     );
     assert!(s.t() < 1.0 + 1e-6, "stopped at {}", s.t());
 
-    let mut s = Dopri5::new(tol(1e-8), 0.0, y0);
+    let mut s = Tsit5::new(tol(1e-8), 0.0, y0);
     s.restart(&NanAfter, 0.0, y0);
     let mut r = Ok(());
     while r.is_ok() && s.t() < 2.0 {
@@ -190,7 +182,7 @@ fn failures_are_typed_errors() {
     assert!(matches!(r, Err(SolverError::NonFinite { .. })), "{r:?}");
     assert!(s.y()[0].is_finite());
 
-    let mut s = Dopri5::new(tol(1e-8), 1.0, y0);
+    let mut s = Tsit5::new(tol(1e-8), 1.0, y0);
     s.restart(&NanAfter, 1.0, y0);
     assert!(matches!(
         s.step(&NanAfter, 0.5),

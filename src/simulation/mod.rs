@@ -7,7 +7,7 @@ use crate::model::phase::EVENTS;
 use crate::model::{
     ExitValues, Inputs, Model, Outputs, ParamError, Params, Phase, State, Transition, STATES,
 };
-use crate::solver::{Direction, Dopri5, EventFunctions, OdeSystem, SolverError, Stats, Tolerances};
+use crate::solver::{Direction, EventFunctions, OdeSystem, SolverError, Stats, Tolerances, Tsit5};
 
 /// The model in one phase over one segment between thrust breakpoints, as the solver sees it.
 struct Segment<'a> {
@@ -49,7 +49,7 @@ impl EventFunctions<STATES, EVENTS> for Segment<'_> {
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Simulator {
     model: Model,
-    solver: Dopri5<STATES>,
+    solver: Tsit5<STATES>,
     phase: Phase,
     inputs: Inputs,
     t: f64,
@@ -71,7 +71,7 @@ impl Simulator {
     pub fn new(params: Params, rtol: f64, t0: f64) -> Result<Self, ParamError> {
         let model = Model::new(params)?;
         let x = model.initial_state();
-        let mut solver = Dopri5::new(Tolerances::relative(rtol), t0, x);
+        let mut solver = Tsit5::new(Tolerances::relative(rtol), t0, x);
         solver.set_scale(State::from(crate::model::STATE_SCALES));
         // Explicit Runge-Kutta steps stay well inside the stability region of the stiffest
         // mode (h ω = 1; the region reaches about 3.3 on the imaginary axis), so that a

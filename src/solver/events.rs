@@ -2,7 +2,7 @@
 
 use nalgebra::SVector;
 
-use super::{Dopri5, EventFunctions, OdeSystem, SolverError};
+use super::{EventFunctions, OdeSystem, SolverError, Tsit5};
 
 /// The crossing direction an event reacts to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -70,7 +70,7 @@ pub fn find_root(mut g: impl FnMut(f64) -> f64, a: f64, b: f64, ga: f64, gb: f64
     b
 }
 
-impl<const N: usize> Dopri5<N> {
+impl<const N: usize> Tsit5<N> {
     /// Takes one accepted step (never past `t_hard`) and looks for events in it: `g` holds
     /// the event functions at the step's start and is updated to its end. On an event, the
     /// earliest one located on the interpolant (to about 1e-13 s), the integrator is moved

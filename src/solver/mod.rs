@@ -1,11 +1,11 @@
 //! Embedded adaptive Runge-Kutta integration with dense output and event location.
 //! Generic over a fixed-size state; knows nothing of the model it integrates.
 
-mod dopri5;
 mod events;
+mod tsit5;
 
-pub use dopri5::Dopri5;
 pub use events::{find_root, Direction, Outcome};
+pub use tsit5::Tsit5;
 
 use nalgebra::SVector;
 use std::fmt;
@@ -30,7 +30,7 @@ pub struct Tolerances {
 
 impl Tolerances {
     /// The tolerances used for a relative tolerance alone: atol = rtol, to be scaled by each
-    /// component's nominal magnitude (see `Dopri5::set_scale`).
+    /// component's nominal magnitude (see `Tsit5::set_scale`).
     pub fn relative(rtol: f64) -> Self {
         Self {
             rtol,

@@ -62,7 +62,7 @@ torsion spring-damper; the missile, whose mass and inertia fall as its booster b
 the tube under thrust and leaves it after about 0.05 s and 1.1 m at about 49 m/s. Its recoil sets the
 stand and sight vibrating (about 4 Hz, damped out in 2 to 3 s). Three phases: held on the rear stop,
 moving in the tube, left the tube; the release and the exit are located inside the communication
-step by an embedded Dormand-Prince 5(4) solver with dense output.</p>
+step by an embedded Tsitouras 5(4) Runge-Kutta solver with dense output.</p>
 <h2>Use</h2>
 <ul>
 <li>Set parameters (causality parameter) before <code>fmi2ExitInitializationMode</code>; every

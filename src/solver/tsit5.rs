@@ -1,48 +1,65 @@
-//! Dormand-Prince 5(4) with FSAL, PI step-size control and Shampine's 4th-order dense output
-//! (Hairer, Nørsett, Wanner, Solving ODEs I, II.4-5). No heap allocation.
+//! Tsitouras 5(4) with FSAL, PI step-size control and its 4th-order dense output
+//! (Ch. Tsitouras, Runge-Kutta pairs of order 5(4) satisfying only the first column
+//! simplifying assumption, Comput. Math. Appl. 62 (2011) 770-775; step control after Hairer,
+//! Nørsett, Wanner, Solving ODEs I, II.4). No heap allocation.
+#![allow(clippy::excessive_precision)] // the coefficients as published
 
 use nalgebra::SVector;
 
 use super::{OdeSystem, SolverError, Stats, Tolerances};
 
-const C2: f64 = 1.0 / 5.0;
-const C3: f64 = 3.0 / 10.0;
-const C4: f64 = 4.0 / 5.0;
-const C5: f64 = 8.0 / 9.0;
-const A21: f64 = 1.0 / 5.0;
-const A31: f64 = 3.0 / 40.0;
-const A32: f64 = 9.0 / 40.0;
-const A41: f64 = 44.0 / 45.0;
-const A42: f64 = -56.0 / 15.0;
-const A43: f64 = 32.0 / 9.0;
-const A51: f64 = 19372.0 / 6561.0;
-const A52: f64 = -25360.0 / 2187.0;
-const A53: f64 = 64448.0 / 6561.0;
-const A54: f64 = -212.0 / 729.0;
-const A61: f64 = 9017.0 / 3168.0;
-const A62: f64 = -355.0 / 33.0;
-const A63: f64 = 46732.0 / 5247.0;
-const A64: f64 = 49.0 / 176.0;
-const A65: f64 = -5103.0 / 18656.0;
-const A71: f64 = 35.0 / 384.0;
-const A73: f64 = 500.0 / 1113.0;
-const A74: f64 = 125.0 / 192.0;
-const A75: f64 = -2187.0 / 6784.0;
-const A76: f64 = 11.0 / 84.0;
-const E1: f64 = 71.0 / 57600.0;
-const E3: f64 = -71.0 / 16695.0;
-const E4: f64 = 71.0 / 1920.0;
-const E5: f64 = -17253.0 / 339200.0;
-const E6: f64 = 22.0 / 525.0;
-const E7: f64 = -1.0 / 40.0;
-const D1: f64 = -12715105075.0 / 11282082432.0;
-const D3: f64 = 87487479700.0 / 32700410799.0;
-const D4: f64 = -10690763975.0 / 1880347072.0;
-const D5: f64 = 701980252875.0 / 199316789632.0;
-const D6: f64 = -1453857185.0 / 822651844.0;
-const D7: f64 = 69997945.0 / 29380423.0;
+// The tableau: nodes, the lower rows of A (the first column follows from the row sums),
+// the weights b, and the error weights b - b̂ (k7 is the FSAL stage f(t + h, y_new)).
+const C2: f64 = 0.161;
+const C3: f64 = 0.327;
+const C4: f64 = 0.9;
+const C5: f64 = 0.9800255409045097;
+const A32: f64 = 0.3354806554923570;
+const A42: f64 = -6.359448489975075;
+const A43: f64 = 4.362295432869581;
+const A52: f64 = -11.74888356406283;
+const A53: f64 = 7.495539342889836;
+const A54: f64 = -0.09249506636175525;
+const A62: f64 = -12.92096931784711;
+const A63: f64 = 8.159367898576159;
+const A64: f64 = -0.07158497328140100;
+const A65: f64 = -0.02826905039406838;
+const A31: f64 = C3 - A32;
+const A41: f64 = C4 - A42 - A43;
+const A51: f64 = C5 - A52 - A53 - A54;
+const A61: f64 = 1.0 - A62 - A63 - A64 - A65;
+const B1: f64 = 0.09646076681806523;
+const B2: f64 = 0.01;
+const B3: f64 = 0.4798896504144996;
+const B4: f64 = 1.379008574103742;
+const B5: f64 = -3.290069515436081;
+const B6: f64 = 2.324710524099774;
+const E1: f64 = 0.001780011052226;
+const E2: f64 = 0.000816434459657;
+const E3: f64 = -0.007880878010262;
+const E4: f64 = 0.144711007173263;
+const E5: f64 = -0.582357165452555;
+const E6: f64 = 0.458082105929187;
+const E7: f64 = -1.0 / 66.0;
 
-// PI controller (Hairer's DOPRI5 defaults).
+// The dense-output weights b_i(θ), as in the paper: y(t + θh) = y + h Σ b_i(θ) k_i.
+fn dense_weights(s: f64) -> [f64; 7] {
+    let s2 = s * s;
+    [
+        -1.0530884977290216
+            * s
+            * (s - 1.3299890189751412)
+            * (s2 - 1.4364028541716351 * s + 0.7139816917074209),
+        0.1017 * s2 * (s2 - 2.1966568338249754 * s + 1.2949852507374631),
+        2.490627285651252793 * s2 * (s2 - 2.38535645472061657 * s + 1.57803468208092486),
+        -16.54810288924490272 * s2 * (s - 1.21712927295533244) * (s - 0.61620406037800089),
+        47.37952196281928122 * s2 * (s - 1.203071208372362603) * (s - 0.658047292653547382),
+        -34.87065786149660974 * s2 * (s - 1.2) * (s - 2.0 / 3.0),
+        2.5 * s2 * (s - 1.0) * (s - 0.6),
+    ]
+}
+
+// PI controller (Hairer's defaults).
 const SAFETY: f64 = 0.9;
 const FAC_MIN: f64 = 0.2;
 const FAC_MAX: f64 = 10.0;
@@ -51,7 +68,7 @@ const EXPO: f64 = 0.2 - BETA * 0.75;
 
 /// The integrator's whole state, plain data: copying it copies the integration.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct Dopri5<const N: usize> {
+pub struct Tsit5<const N: usize> {
     tol: Tolerances,
     t: f64,
     y: SVector<f64, N>,
@@ -59,10 +76,10 @@ pub struct Dopri5<const N: usize> {
     f: SVector<f64, N>,
     /// Proposed size of the next step.
     h: f64,
-    /// Start and length of the last accepted step, and its interpolation coefficients.
+    /// Start and length of the last accepted step, and its dense output: y and h k_1..h k_7.
     t_prev: f64,
     h_prev: f64,
-    dense: [SVector<f64, N>; 5],
+    dense: [SVector<f64, N>; 8],
     err_old: f64,
     /// The largest step allowed.
     h_max: f64,
@@ -71,7 +88,7 @@ pub struct Dopri5<const N: usize> {
     stats: Stats,
 }
 
-impl<const N: usize> Dopri5<N> {
+impl<const N: usize> Tsit5<N> {
     /// An integrator at (t, y); `restart` must be called before stepping.
     pub fn new(tol: Tolerances, t: f64, y: SVector<f64, N>) -> Self {
         Self {
@@ -84,6 +101,9 @@ impl<const N: usize> Dopri5<N> {
             h_prev: 0.0,
             dense: [
                 y,
+                SVector::zeros(),
+                SVector::zeros(),
+                SVector::zeros(),
                 SVector::zeros(),
                 SVector::zeros(),
                 SVector::zeros(),
@@ -159,6 +179,9 @@ impl<const N: usize> Dopri5<N> {
             SVector::zeros(),
             SVector::zeros(),
             SVector::zeros(),
+            SVector::zeros(),
+            SVector::zeros(),
+            SVector::zeros(),
         ];
         self.err_old = 1e-4;
     }
@@ -229,20 +252,22 @@ impl<const N: usize> Dopri5<N> {
                     SolverError::StepSizeUnderflow { t, h }
                 });
             }
-            let k2 = sys.rhs(t + C2 * h, &(y + h * (A21 * k1)));
+            let k2 = sys.rhs(t + C2 * h, &(y + h * (C2 * k1)));
             let k3 = sys.rhs(t + C3 * h, &(y + h * (A31 * k1 + A32 * k2)));
             let k4 = sys.rhs(t + C4 * h, &(y + h * (A41 * k1 + A42 * k2 + A43 * k3)));
             let k5 = sys.rhs(
                 t + C5 * h,
                 &(y + h * (A51 * k1 + A52 * k2 + A53 * k3 + A54 * k4)),
             );
-            let y6 = y + h * (A61 * k1 + A62 * k2 + A63 * k3 + A64 * k4 + A65 * k5);
-            let k6 = sys.rhs(t + h, &y6);
-            let y_new = y + h * (A71 * k1 + A73 * k3 + A74 * k4 + A75 * k5 + A76 * k6);
+            let k6 = sys.rhs(
+                t + h,
+                &(y + h * (A61 * k1 + A62 * k2 + A63 * k3 + A64 * k4 + A65 * k5)),
+            );
+            let y_new = y + h * (B1 * k1 + B2 * k2 + B3 * k3 + B4 * k4 + B5 * k5 + B6 * k6);
             let t_new = if last { t_stop } else { t + h };
             let k7 = sys.rhs(t_new, &y_new);
             self.stats.rhs_evals += 6;
-            let e = h * (E1 * k1 + E3 * k3 + E4 * k4 + E5 * k5 + E6 * k6 + E7 * k7);
+            let e = h * (E1 * k1 + E2 * k2 + E3 * k3 + E4 * k4 + E5 * k5 + E6 * k6 + E7 * k7);
             let mut err = 0.0;
             for i in 0..N {
                 err += (e[i] / self.weight(i, y[i], y_new[i])).powi(2);
@@ -259,15 +284,7 @@ impl<const N: usize> Dopri5<N> {
                 let fac = fac.clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
                 let h_next = h / fac;
                 self.err_old = err.max(1e-4);
-                let dy = y_new - y;
-                let bspl = h * k1 - dy;
-                self.dense = [
-                    y,
-                    dy,
-                    bspl,
-                    dy - h * k7 - bspl,
-                    h * (D1 * k1 + D3 * k3 + D4 * k4 + D5 * k5 + D6 * k6 + D7 * k7),
-                ];
+                self.dense = [y, h * k1, h * k2, h * k3, h * k4, h * k5, h * k6, h * k7];
                 self.t_prev = t;
                 self.h_prev = t_new - t;
                 self.t = t_new;
@@ -302,10 +319,15 @@ impl<const N: usize> Dopri5<N> {
         if self.h_prev == 0.0 {
             return self.dense[0];
         }
-        let s = (t - self.t_prev) / self.h_prev;
-        let s1 = 1.0 - s;
-        let [r1, r2, r3, r4, r5] = &self.dense;
-        r1 + s * (r2 + s1 * (r3 + s * (r4 + s1 * r5)))
+        let b = dense_weights((t - self.t_prev) / self.h_prev);
+        let d = &self.dense;
+        d[0] + b[0] * d[1]
+            + b[1] * d[2]
+            + b[2] * d[3]
+            + b[3] * d[4]
+            + b[4] * d[5]
+            + b[5] * d[6]
+            + b[6] * d[7]
     }
 
     /// Moves the integrator to a point inside the last step (an event), to restart from.
