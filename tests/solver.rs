@@ -193,3 +193,35 @@ fn failures_are_typed_errors() {
         Err(SolverError::BadTarget { .. })
     ));
 }
+
+/// x'' = -x with an event wherever x crosses 0.5, either way.
+struct Crossings;
+impl OdeSystem<2> for Crossings {
+    fn rhs(&self, t: f64, y: &V2) -> V2 {
+        Oscillator.rhs(t, y)
+    }
+}
+impl EventFunctions<2, 1> for Crossings {
+    fn events(&self, _t: f64, y: &V2) -> [f64; 1] {
+        [y[0] - 0.5]
+    }
+    fn directions(&self) -> [Direction; 1] {
+        [Direction::Either]
+    }
+}
+
+#[test]
+fn events_in_either_direction() {
+    use std::f64::consts::PI;
+    let y0 = V2::new(0.0, 1.0);
+    let mut s = Tsit5::new(tol(1e-12), 0.0, y0);
+    s.restart(&Crossings, 0.0, y0);
+    let mut times = vec![];
+    while let Outcome::Event { t, .. } = s.integrate(&Crossings, 3.0).unwrap() {
+        times.push(t);
+        let y = *s.y();
+        s.restart(&Crossings, t, y);
+    }
+    assert_eq!(times.len(), 2, "{times:?}");
+    assert!((times[0] - PI / 6.0).abs() < 1e-10 && (times[1] - 5.0 * PI / 6.0).abs() < 1e-10);
+}

@@ -46,12 +46,6 @@ impl<M: Model> Instance<M> {
     pub fn state(&self) -> State {
         self.state
     }
-    pub fn logger(&self) -> &Logger {
-        &self.logger
-    }
-    pub fn model(&self) -> &M {
-        &self.model
-    }
 
     /// Refuses a call that the state machine does not allow now.
     pub fn check(&self, call: &Call) -> Result<()> {

@@ -28,7 +28,8 @@ impl Launcher {
     }
 
     pub(super) fn me_states(&mut self, x: &mut [f64]) -> Result<(), String> {
-        x.copy_from_slice(self.current()?.state().as_slice());
+        let state = self.with_current(|sim| *sim.state())?;
+        x.copy_from_slice(state.as_slice());
         Ok(())
     }
 
@@ -39,7 +40,7 @@ impl Launcher {
     }
 
     pub(super) fn me_derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
-        let d = self.current()?.derivative();
+        let d = self.with_current(Simulator::derivative)?;
         if let Some(i) = d.iter().position(|v| !v.is_finite()) {
             return Err(format!("derivative {i} is not finite at this state"));
         }
@@ -48,7 +49,7 @@ impl Launcher {
     }
 
     pub(super) fn me_event_indicators(&mut self, z: &mut [f64]) -> Result<(), String> {
-        z.copy_from_slice(&self.current()?.event_indicators());
+        z.copy_from_slice(&self.with_current(Simulator::event_indicators)?);
         Ok(())
     }
 
@@ -79,54 +80,63 @@ impl Launcher {
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> Result<(), String> {
-        let sim = self.current()?;
-        let (mut dx, mut du) = (State::zeros(), Inputs::default());
-        let mut h = f64::INFINITY;
-        for (vr, dv) in knowns.iter().zip(dv_known) {
-            let v = variable(*vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
-            let scale = match (v.state, v.access) {
-                (Some(i), _) => {
-                    dx[i] += dv;
-                    NOMINALS[i]
-                }
-                (None, Access::Input(get, set)) => {
-                    let now = get(&du);
-                    set(&mut du, now + dv);
-                    INPUT_SCALE
-                }
-                _ => return Err(format!("known {} ({vr}) is no input or state", v.name)),
-            };
-            if *dv != 0.0 {
-                h = h.min(STEP * scale / dv.abs());
-            }
-        }
-        let mut getters = Vec::with_capacity(unknowns.len());
-        for vr in unknowns {
-            let v = variable(*vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
-            match v.access {
-                Access::Real(get) => getters.push(get),
-                _ => return Err(format!("unknown {} ({vr}) is no Real output", v.name)),
-            }
-        }
-        if !h.is_finite() {
-            dv_unknown.fill(0.0);
-            return Ok(());
-        }
-        let (x0, u0) = (*sim.state(), *sim.inputs());
-        let at = |e: f64| {
-            let mut u = u0;
-            u.y1 += e * du.y1;
-            u.y2 += e * du.y2;
-            u.v1 += e * du.v1;
-            u.v2 += e * du.v2;
-            sim.outputs_with(&(x0 + e * dx), &u)
-        };
-        let (p1, m1, p2, m2) = (at(h), at(-h), at(0.5 * h), at(-0.5 * h));
-        for (out, get) in dv_unknown.iter_mut().zip(getters) {
-            let d1 = (get(&p1) - get(&m1)) / (2.0 * h);
-            let d2 = (get(&p2) - get(&m2)) / h;
-            *out = (4.0 * d2 - d1) / 3.0;
-        }
-        Ok(())
+        self.with_current(|sim| jacobian_product(sim, unknowns, knowns, dv_known, dv_unknown))?
     }
+}
+
+fn jacobian_product(
+    sim: &Simulator,
+    unknowns: &[u32],
+    knowns: &[u32],
+    dv_known: &[f64],
+    dv_unknown: &mut [f64],
+) -> Result<(), String> {
+    let (mut dx, mut du) = (State::zeros(), Inputs::default());
+    let mut h = f64::INFINITY;
+    for (vr, dv) in knowns.iter().zip(dv_known) {
+        let v = variable(*vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
+        let scale = match (v.state, v.access) {
+            (Some(i), _) => {
+                dx[i] += dv;
+                NOMINALS[i]
+            }
+            (None, Access::Input(get, set)) => {
+                let now = get(&du);
+                set(&mut du, now + dv);
+                INPUT_SCALE
+            }
+            _ => return Err(format!("known {} ({vr}) is no input or state", v.name)),
+        };
+        if *dv != 0.0 {
+            h = h.min(STEP * scale / dv.abs());
+        }
+    }
+    let mut getters = Vec::with_capacity(unknowns.len());
+    for vr in unknowns {
+        let v = variable(*vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
+        match v.access {
+            Access::Real(get) => getters.push(get),
+            _ => return Err(format!("unknown {} ({vr}) is no Real output", v.name)),
+        }
+    }
+    if !h.is_finite() {
+        dv_unknown.fill(0.0);
+        return Ok(());
+    }
+    let (x0, u0) = (*sim.state(), *sim.inputs());
+    let at = |e: f64| {
+        let mut u = u0;
+        u.y1 += e * du.y1;
+        u.y2 += e * du.y2;
+        u.v1 += e * du.v1;
+        u.v2 += e * du.v2;
+        sim.outputs_with(&(x0 + e * dx), &u)
+    };
+    let (p1, m1, p2, m2) = (at(h), at(-h), at(0.5 * h), at(-0.5 * h));
+    for (out, get) in dv_unknown.iter_mut().zip(getters) {
+        let d1 = (get(&p1) - get(&m1)) / (2.0 * h);
+        let d2 = (get(&p2) - get(&m2)) / h;
+        *out = (4.0 * d2 - d1) / 3.0;
+    }
+    Ok(())
 }

@@ -31,21 +31,21 @@ impl Launcher {
     /// The outputs now; before the end of initialization, those of the static equilibrium.
     fn outputs(&mut self) -> Result<&Outputs, String> {
         if self.cache.is_none() {
-            self.cache = Some(self.current()?.outputs());
+            self.cache = Some(self.with_current(Simulator::outputs)?);
         }
         Ok(self.cache.as_ref().expect("just filled"))
     }
 
-    /// The simulation now: the live one, or before the end of initialization one built from
-    /// the parameters and inputs as set.
-    fn current(&self) -> Result<Simulator, String> {
+    /// Applies `f` to the simulation now: the live one, or before the end of initialization
+    /// one built from the parameters and inputs as set.
+    fn with_current<R>(&self, f: impl FnOnce(&Simulator) -> R) -> Result<R, String> {
         match &self.sim {
-            Some(sim) => Ok(*sim),
+            Some(sim) => Ok(f(sim)),
             None => {
                 let mut sim = Simulator::new(self.params, DEFAULT_TOLERANCE, 0.0)
                     .map_err(|e| e.to_string())?;
                 sim.set_inputs(self.inputs);
-                Ok(sim)
+                Ok(f(&sim))
             }
         }
     }

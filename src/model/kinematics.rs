@@ -77,11 +77,6 @@ impl PointKin {
             bias: self.bias + (2.0 * dist_dot * theta_dot) * n - (dist * theta_dot * theta_dot) * u,
         }
     }
-
-    /// Velocity J q̇.
-    pub fn velocity(&self, qd: &Vector4<f64>) -> Vector2<f64> {
-        self.jac * qd
-    }
 }
 
 /// A rigid body: mass and pitch inertia about its centre of mass, the centre's kinematics,

@@ -96,9 +96,6 @@ impl Simulator {
         })
     }
 
-    pub fn model(&self) -> &Model {
-        &self.model
-    }
     pub fn time(&self) -> f64 {
         self.t
     }
