@@ -346,12 +346,6 @@ impl Serialize for Unknown {
 impl FmiModelDescription {
     /// The document as XML, with declaration and indentation.
     pub fn to_xml(&self) -> Result<String, quick_xml::SeError> {
-        let mut body = String::new();
-        let mut ser = quick_xml::se::Serializer::new(&mut body);
-        ser.indent(' ', 2);
-        self.serialize(ser)?;
-        Ok(format!(
-            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"
-        ))
+        crate::xml_document(self)
     }
 }

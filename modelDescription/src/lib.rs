@@ -5,6 +5,7 @@
 #![deny(clippy::undocumented_unsafe_blocks)]
 
 pub mod fmi3;
+pub mod ls_ref;
 mod units;
 
 pub use units::{BaseUnit, DisplayUnit, Unit, UnitDefinitions};
@@ -315,12 +316,17 @@ impl Serialize for Unknown {
 impl FmiModelDescription {
     /// The document as XML, with declaration and indentation.
     pub fn to_xml(&self) -> Result<String, quick_xml::SeError> {
-        let mut body = String::new();
-        let mut ser = quick_xml::se::Serializer::new(&mut body);
-        ser.indent(' ', 2);
-        self.serialize(ser)?;
-        Ok(format!(
-            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"
-        ))
+        xml_document(self)
     }
+}
+
+/// `root` as an XML document: declaration, two-space indentation, final newline.
+pub(crate) fn xml_document<T: Serialize>(root: &T) -> Result<String, quick_xml::SeError> {
+    let mut body = String::new();
+    let mut ser = quick_xml::se::Serializer::new(&mut body);
+    ser.indent(' ', 2);
+    root.serialize(ser)?;
+    Ok(format!(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"
+    ))
 }

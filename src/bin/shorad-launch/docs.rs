@@ -116,12 +116,45 @@ pub fn index_html(title: &str, figure: Option<&str>) -> Result<String, String> {
             "<section id=\"figure\">\n<h1>The default launch</h1>\n<p>The default RBS-70 launch (rtol 1e-10, outputs every 1 ms): stand and sight pitch, the stand's vertical acceleration, the missile's travel and speed in the tube, and the leg forces; the whole run on the left, its first 0.1 s on the right, release and exit marked.</p>\n<img src=\"{file}\" alt=\"the default launch\" style=\"max-width:100%\">\n</section>\n<hr>\n"
         );
     }
+    body += "<p>The parameter sets shipped with this FMU (FMI-LS-REF): <a href=\"fmi-ls-ref.html\">fmi-ls-ref.html</a>.</p>\n<hr>\n";
     for (name, markdown) in DOCUMENTS {
         body += &format!("<section id=\"{}\">\n", section_id(name));
         body += &render(name, markdown)?;
         body += "</section>\n<hr>\n";
     }
-    Ok(format!(
+    Ok(page(title, &body))
+}
+
+/// documentation/fmi-ls-ref.html: the parameter sets under extra/org.fmi-standard.fmi-ls-ref/,
+/// each with its description and the sources of its numbers (its header comment).
+pub fn parameter_sets_html(presets: &[crate::presets::Preset]) -> String {
+    let escape = |s: &str| {
+        s.replace('&', "&amp;")
+            .replace('<', "&lt;")
+            .replace('>', "&gt;")
+    };
+    let mut body = String::from(
+        "<h1>Parameter sets</h1>\n<p>Each file is an SSP 1.0 parameter values file (.ssv) listed in <code>extra/org.fmi-standard.fmi-ls-ref/fmi-ls-manifest.xml</code> with role <code>parameter</code>: applied as it is, it sets the FMU's parameters of the same names. The first is the FMU's start values.</p>\n",
+    );
+    for p in presets {
+        let header = p
+            .ssv
+            .split_once("<!--")
+            .and_then(|(_, rest)| rest.split_once("-->"))
+            .map_or("", |(comment, _)| comment);
+        body += &format!(
+            "<h2 id=\"{0}\"><a href=\"../extra/org.fmi-standard.fmi-ls-ref/{0}.ssv\">{0}.ssv</a></h2>\n<p>{1}</p>\n<pre>{2}</pre>\n",
+            p.name,
+            escape(p.description),
+            escape(header.trim_matches('\n'))
+        );
+    }
+    page("Parameter sets", &body)
+}
+
+/// An HTML page of `body`, in the documentation's style.
+fn page(title: &str, body: &str) -> String {
+    format!(
         r#"<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>{title}</title>
 <style>
@@ -133,5 +166,5 @@ math[display=block]{{margin:0.6em 0;overflow-x:auto}}
 <body>
 {body}</body></html>
 "#
-    ))
+    )
 }

@@ -33,19 +33,30 @@ pub fn build(
         ),
     };
     let doc = crate::docs::index_html(MODEL_IDENTIFIER, Some("launch.svg"))?;
+    let sets_doc = crate::docs::parameter_sets_html(crate::presets::PRESETS);
+    let sets = fmi::package::parameter_sets(&parameter_sets())?;
     let binary = std::fs::read(so).map_err(|e| format!("cannot read {}: {e}", so.display()))?;
-    fmi::package::write_fmu(
-        fmu,
-        &xml,
-        MODEL_IDENTIFIER,
-        platform,
-        &binary,
-        &[
-            ("documentation/index.html", doc.as_bytes()),
-            ("documentation/launch.svg", figure.as_bytes()),
-        ],
-    )?;
+    let mut files: Vec<(&str, &[u8])> = vec![
+        ("documentation/index.html", doc.as_bytes()),
+        ("documentation/launch.svg", figure.as_bytes()),
+        ("documentation/fmi-ls-ref.html", sets_doc.as_bytes()),
+    ];
+    files.extend(sets.iter().map(|(n, t)| (n.as_str(), t.as_bytes())));
+    fmi::package::write_fmu(fmu, &xml, MODEL_IDENTIFIER, platform, &binary, &files)?;
     Ok(xml)
+}
+
+/// The presets, as the FMU ships them (FMI-LS-REF parameter sets; the first is the default).
+fn parameter_sets() -> Vec<fmi::package::ParameterSet<'static>> {
+    let presets = crate::presets::PRESETS.iter().enumerate();
+    presets
+        .map(|(i, p)| fmi::package::ParameterSet {
+            name: p.name,
+            description: p.description,
+            default: i == 0,
+            ssv: p.ssv,
+        })
+        .collect()
 }
 
 /// The figure of the default launch, run by the library (the FMU's documentation shows it).
@@ -102,7 +113,7 @@ pub fn build_ssp(fmu: &Path, ssp: &Path, bound: &str) -> Result<(), Box<dyn std:
     let fmu_name = format!("resources/{MODEL_IDENTIFIER}.fmu");
     let presets: Vec<(String, &str)> = crate::presets::PRESETS
         .iter()
-        .map(|(n, text)| (format!("resources/{n}.ssv"), *text))
+        .map(|p| (format!("resources/{}.ssv", p.name), p.ssv))
         .collect();
     let mut files: Vec<(&str, &[u8])> = vec![
         ("SystemStructure.ssd", ssd.as_bytes()),

@@ -6,38 +6,53 @@ use shorad_launch::model::{Params, PARAMS};
 
 use crate::ssv::{self, Value};
 
-/// The presets of presets/, by name.
-pub const PRESETS: &[(&str, &str)] = &[
-    ("rbs70", include_str!("../../../presets/rbs70.ssv")),
-    (
-        "rbs70-closed-tube",
-        include_str!("../../../presets/rbs70-closed-tube.ssv"),
-    ),
-    (
-        "stinger-class",
-        include_str!("../../../presets/stinger-class.ssv"),
-    ),
-    (
-        "piorun-class",
-        include_str!("../../../presets/piorun-class.ssv"),
-    ),
-    (
-        "mistral-class",
-        include_str!("../../../presets/mistral-class.ssv"),
-    ),
+/// A preset of presets/: its name, one line on what it is, and the .ssv file.
+pub struct Preset {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub ssv: &'static str,
+}
+
+/// The presets of presets/ (the first is the FMU's start values).
+pub const PRESETS: &[Preset] = &[
+    Preset {
+        name: "rbs70",
+        description: "RBS-70 launcher on its stand: the paper-calibrated default set (the FMU's start values)",
+        ssv: include_str!("../../../presets/rbs70.ssv"),
+    },
+    Preset {
+        name: "rbs70-closed-tube",
+        description: "rbs70 with the whole thrust reaction on the launcher (recoil share 1)",
+        ssv: include_str!("../../../presets/rbs70-closed-tube.ssv"),
+    },
+    Preset {
+        name: "stinger-class",
+        description: "a Stinger-class missile on the RBS-70 stand (its exit speed and travel assumed, the thrust derived from them)",
+        ssv: include_str!("../../../presets/stinger-class.ssv"),
+    },
+    Preset {
+        name: "piorun-class",
+        description: "a GROM/Piorun-class missile on the RBS-70 stand (its exit speed and travel assumed, the thrust derived from them)",
+        ssv: include_str!("../../../presets/piorun-class.ssv"),
+    },
+    Preset {
+        name: "mistral-class",
+        description: "a Mistral-class missile on the RBS-70 stand (its exit speed and travel assumed, the thrust derived from them)",
+        ssv: include_str!("../../../presets/mistral-class.ssv"),
+    },
 ];
 
 /// The values of a preset name or an .ssv file.
 pub fn load(preset: &str) -> Result<Vec<Value>, String> {
-    if let Some((name, text)) = PRESETS.iter().find(|(n, _)| *n == preset) {
-        return ssv::parse(text, &format!("preset {name}"));
+    if let Some(p) = PRESETS.iter().find(|p| p.name == preset) {
+        return ssv::parse(p.ssv, &format!("preset {}", p.name));
     }
     if preset.ends_with(".ssv") || preset.contains('/') {
         let text = std::fs::read_to_string(preset)
             .map_err(|e| format!("cannot read the parameter set {preset}: {e}"))?;
         return ssv::parse(&text, preset);
     }
-    let known: Vec<&str> = PRESETS.iter().map(|p| p.0).collect();
+    let known: Vec<&str> = PRESETS.iter().map(|p| p.name).collect();
     Err(format!(
         "unknown preset {preset:?} (known: {}; or give an .ssv file)",
         known.join(", ")
