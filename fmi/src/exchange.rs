@@ -24,6 +24,10 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    pub fn completed_integrator_step(&mut self) -> Result<()> {
+        self.model.completed_integrator_step()
+    }
+
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<()> {
         Self::length("nx", x.len(), M::states().len())?;
         if let Some(i) = x.iter().position(|v| !v.is_finite()) {

@@ -273,6 +273,13 @@ pub trait Model: Clone + 'static {
     }
     /// The event iteration at the current time: handles the events due now (by default
     /// there are none).
+    /// Model Exchange: the importer has completed an integrator step at the time and state it
+    /// set last (the model descriptions ask for the call if `NEEDS_COMPLETED_INTEGRATOR_STEP`).
+    fn completed_integrator_step(&mut self) -> FmiResult<()> {
+        Ok(())
+    }
+    /// Whether the model wants to be told of completed integrator steps.
+    const NEEDS_COMPLETED_INTEGRATOR_STEP: bool = false;
     fn update_discrete_states(&mut self, _log: &dyn EventLog) -> FmiResult<EventUpdate> {
         Ok(EventUpdate::default())
     }

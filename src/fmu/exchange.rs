@@ -22,6 +22,12 @@ impl Launcher {
             .ok_or_else(|| "not initialized".to_string())
     }
 
+    /// The importer completed a step: its point counts in the summary outputs.
+    pub(super) fn me_completed_step(&mut self) -> Result<(), String> {
+        self.sim_mut()?.watch_point();
+        Ok(())
+    }
+
     pub(super) fn me_set_time(&mut self, t: f64) -> Result<(), String> {
         let bound = crate::simulation::TIME_BOUND;
         if t.abs() > bound {
@@ -70,7 +76,10 @@ impl Launcher {
     pub(super) fn me_update(&mut self, log: &dyn EventLog) -> Result<EventUpdate, String> {
         let sim = self.sim_mut()?;
         let before = sim.phase();
+        // Both one-sided limits of the event count in the summary [eq:summary-outputs].
+        sim.watch_point();
         let (_, values_changed) = sim.settle();
+        sim.watch_point();
         super::log_transitions(sim, before, log);
         Ok(EventUpdate {
             values_changed,

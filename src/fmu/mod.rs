@@ -263,6 +263,10 @@ impl fmi::Model for Launcher {
     fn update_discrete_states(&mut self, log: &dyn EventLog) -> FmiResult<EventUpdate> {
         Ok(self.me_update(log)?)
     }
+    fn completed_integrator_step(&mut self) -> FmiResult<()> {
+        Ok(self.me_completed_step()?)
+    }
+    const NEEDS_COMPLETED_INTEGRATOR_STEP: bool = true;
     fn directional_derivative(
         &mut self,
         unknowns: &[u32],

@@ -7,6 +7,7 @@
 use fmi::{Causality, VarKind, Variability};
 
 use crate::model::{Inputs, Outputs, ParamSpec, Params, PARAMS, STATE_SCALES};
+use crate::simulation::watch::Watched as W;
 
 /// How a variable's value is reached.
 #[derive(Clone, Copy, Debug)]
@@ -183,6 +184,31 @@ const OUTPUTS: &[Variable] = &[
     event("sight.wExit",      "rad/s", |o| o.exit.sight_w,   "sight rate at the exit instant (0 until exit)"),
     local("der(missile.x)", "m/s",  |o| o.der_missile_x, "time derivative of the state missile.x (zero while held and after exit)").on(&["missile.v"]).der("missile.x"),
     local("der(missile.v)", "m/s2", |o| o.der_missile_v, "time derivative of the state missile.v (zero while held and after exit)").on(ALL).der("missile.v"),
+    out("sensor.aAlong",  "m/s2", |o| o.sensor_along,  "virtual accelerometer at (sensor.along, sensor.across) on the stand: specific force along the stand's x axis, zeroed at rest").on(ALL),
+    out("sensor.aAcross", "m/s2", |o| o.sensor_across, "virtual accelerometer: specific force along the stand's up axis, zeroed at rest").on(ALL),
+    out("stand.yMax", "m", |o| o.summary[W::StandY as usize][0], "largest |stand.y| so far, on the continuous trajectory").on(&[]),
+    out("stand.yMaxTime", "s", |o| o.summary[W::StandY as usize][1], "first time stand.yMax was reached").on(&[]),
+    out("stand.phiMax", "rad", |o| o.summary[W::StandPhi as usize][0], "largest |stand.phi| so far, on the continuous trajectory").on(&[]),
+    out("stand.phiMaxTime", "s", |o| o.summary[W::StandPhi as usize][1], "first time stand.phiMax was reached").on(&[]),
+    out("stand.wMax", "rad/s", |o| o.summary[W::StandW as usize][0], "largest |stand.w| so far, on the continuous trajectory").on(&[]),
+    out("stand.wMaxTime", "s", |o| o.summary[W::StandW as usize][1], "first time stand.wMax was reached").on(&[]),
+    out("stand.alphaMax", "rad/s2", |o| o.summary[W::StandAlpha as usize][0], "largest |stand.alpha| so far, on the continuous trajectory").on(&[]),
+    out("stand.alphaMaxTime", "s", |o| o.summary[W::StandAlpha as usize][1], "first time stand.alphaMax was reached").on(&[]),
+    out("stand.aMax", "m/s2", |o| o.summary[W::StandA as usize][0], "largest |stand.a| so far, on the continuous trajectory").on(&[]),
+    out("stand.aMaxTime", "s", |o| o.summary[W::StandA as usize][1], "first time stand.aMax was reached").on(&[]),
+    out("sight.phiMax", "rad", |o| o.summary[W::SightPhi as usize][0], "largest |sight.phi| so far, on the continuous trajectory").on(&[]),
+    out("sight.phiMaxTime", "s", |o| o.summary[W::SightPhi as usize][1], "first time sight.phiMax was reached").on(&[]),
+    out("sight.wMax", "rad/s", |o| o.summary[W::SightW as usize][0], "largest |sight.w| so far, on the continuous trajectory").on(&[]),
+    out("sight.wMaxTime", "s", |o| o.summary[W::SightW as usize][1], "first time sight.wMax was reached").on(&[]),
+    out("sight.alphaMax", "rad/s2", |o| o.summary[W::SightAlpha as usize][0], "largest |sight.alpha| so far, on the continuous trajectory").on(&[]),
+    out("sight.alphaMaxTime", "s", |o| o.summary[W::SightAlpha as usize][1], "first time sight.alphaMax was reached").on(&[]),
+    out("legs.F1Max", "N", |o| o.summary[W::LegF1 as usize][0], "largest legs.F1 so far (the front leg's peak load), on the continuous trajectory").on(&[]),
+    out("legs.F1MaxTime", "s", |o| o.summary[W::LegF1 as usize][1], "first time legs.F1Max was reached").on(&[]),
+    out("legs.F2Max", "N", |o| o.summary[W::LegF2 as usize][0], "largest legs.F2 so far (the rear leg's peak load), on the continuous trajectory").on(&[]),
+    out("legs.F2MaxTime", "s", |o| o.summary[W::LegF2 as usize][1], "first time legs.F2Max was reached").on(&[]),
+    out("stand.phiSettle", "s", |o| o.summary[W::StandPhi as usize][2], "5 % settling time of stand.phi: the last time |stand.phi| was at or above 5 % of its peak (the current time while it still is)").on(&[]),
+    out("sight.phiSettle", "s", |o| o.summary[W::SightPhi as usize][2], "5 % settling time of sight.phi: the last time |sight.phi| was at or above 5 % of its peak (the current time while it still is)").on(&[]),
+    out("stand.aSettle", "s", |o| o.summary[W::StandA as usize][2], "5 % settling time of stand.a: the last time |stand.a| was at or above 5 % of its peak (the current time while it still is)").on(&[]),
 ];
 
 const fn parameter(p: &ParamSpec) -> Variable {

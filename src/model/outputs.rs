@@ -1,5 +1,7 @@
 //! The outputs [eq:outputs]: accelerations, leg reactions, motor state, exit values.
 
+use nalgebra::Vector4;
+
 use super::dynamics::split;
 use super::kinematics::{PHI_P, PHI_V, X_R, Y_P};
 use super::{Inputs, Instant, Model, MotorState, Phase, State};
@@ -39,6 +41,9 @@ pub struct Outputs {
     pub thrust: f64,
     pub leg_f1: f64,
     pub leg_f2: f64,
+    /// The virtual accelerometer's reading along and across the stand [eq:accelerometer].
+    pub sensor_along: f64,
+    pub sensor_across: f64,
     /// Time derivatives of the missile's two states (zero while they are frozen).
     pub der_missile_x: f64,
     pub der_missile_v: f64,
@@ -47,7 +52,13 @@ pub struct Outputs {
     pub release_time: f64,
     /// Zero until the exit.
     pub exit: ExitValues,
+    /// The summary outputs [eq:summary-outputs] (set by the simulation): for each watched
+    /// quantity, its peak, the first time of the peak, and its 5 % settling time.
+    pub summary: [[f64; 3]; SUMMARY_QUANTITIES],
 }
+
+/// How many quantities the summary outputs watch.
+pub const SUMMARY_QUANTITIES: usize = 10;
 
 impl Outputs {
     /// Whether every number is finite.
@@ -71,6 +82,8 @@ impl Outputs {
             self.thrust,
             self.leg_f1,
             self.leg_f2,
+            self.sensor_along,
+            self.sensor_across,
             self.der_missile_x,
             self.der_missile_v,
             self.release_time,
@@ -85,6 +98,7 @@ impl Outputs {
             e.sight_w,
         ]
         .iter()
+        .chain(self.summary.iter().flatten())
         .all(|v| v.is_finite())
     }
 }
@@ -120,6 +134,7 @@ impl Model {
         } else {
             ([q[X_R], qd[X_R], qdd[X_R]], c.motor)
         };
+        let [sensor_along, sensor_across] = self.accelerometer(&q, &qd, &qdd);
         Outputs {
             stand_y: q[Y_P],
             stand_v: qd[Y_P],
@@ -138,6 +153,8 @@ impl Model {
             thrust: motor.thrust,
             leg_f1: leg(0),
             leg_f2: leg(1),
+            sensor_along,
+            sensor_across,
             der_missile_x: if phase == Phase::InTube { qd[X_R] } else { 0.0 },
             der_missile_v: if phase == Phase::InTube {
                 qdd[X_R]
@@ -147,7 +164,37 @@ impl Model {
             phase,
             release_time: 0.0,
             exit,
+            summary: Default::default(),
         }
+    }
+
+    /// The virtual accelerometer's reading [eq:accelerometer]: the specific force at the sensor
+    /// along the stand's x and up axes, less its value at rest, (0, g).
+    fn accelerometer(&self, q: &Vector4<f64>, qd: &Vector4<f64>, qdd: &Vector4<f64>) -> [f64; 2] {
+        let p = &self.params;
+        let (xi, eta) = (p.sensor_along, p.sensor_across);
+        let (s, c) = q[PHI_P].sin_cos();
+        let (alpha, w2) = (qdd[PHI_P], qd[PHI_P] * qd[PHI_P]);
+        let lift = qdd[Y_P] + p.g;
+        [
+            lift * s - eta * alpha - xi * w2,
+            lift * c - p.g + xi * alpha - eta * w2,
+        ]
+    }
+
+    /// The ground reactions F1, F2 (`legs.F1`, `legs.F2`) as linear functions of the state
+    /// under inputs `inp`: (a, c) with F = a·x + c.
+    pub fn leg_reactions_linear(&self, inp: &Inputs) -> [(State, f64); 2] {
+        let c = self.configuration(0.0, &self.initial_state(), Phase::Held, inp);
+        [0, 1].map(|i| {
+            let e = &c.elements[i];
+            let mut a = State::zeros();
+            for j in 0..4 {
+                a[j] = -e.k * e.grad[j];
+                a[4 + j] = -e.c * e.grad[j];
+            }
+            (a, -(e.k * (e.lambda0 - e.offset) - e.c * e.offset_rate))
+        })
     }
 
     /// The exit values at the exit instant (t, x), evaluated in the in-tube phase.

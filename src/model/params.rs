@@ -311,6 +311,10 @@ parameters! {
     // the default launcher on its legs is no longer stable at rest (the sight on the stand
     // is an inverted pendulum).
     g: "g", "m/s2", Range::closed(0.0, MAX_GRAVITY), 9.81, "gravity";
+    // The virtual accelerometer [eq:accelerometer]: anywhere on a stand of launcher size; it
+    // changes only the sensor outputs.
+    sensor_along: "sensor.along", "m", Range::closed(-MAX_LENGTH, MAX_LENGTH), 0.0, "accelerometer position along the stand's x axis from S_p, positive forward";
+    sensor_across: "sensor.across", "m", Range::closed(-MAX_LENGTH, MAX_LENGTH), 0.0, "accelerometer position along the stand's up axis from S_p";
 }
 
 impl Params {

@@ -7,6 +7,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::watch::Summary;
 use super::{Segment, Simulator};
 use crate::model::kinematics::X_R;
 use crate::model::{ExitValues, Inputs, Model, Params, Phase, Piece, State, STATES, STATE_SCALES};
@@ -63,6 +64,8 @@ pub struct Checkpoint {
     pub release_time: Option<f64>,
     pub exit: Option<ExitRecord>,
     pub solver: SolverRecord,
+    /// The summary outputs so far.
+    pub summary: Summary,
 }
 
 fn finite(v: f64, what: &str) -> Result<f64, String> {
@@ -140,6 +143,7 @@ impl Simulator {
                 sight_w: e.sight_w,
             }),
             solver,
+            summary: self.summary,
         }
     }
 
@@ -180,6 +184,7 @@ impl Simulator {
         check_rtol(rtol)?;
         let mut sim = Simulator::new(c.params, rtol, t).map_err(|e| e.to_string())?;
         sim.inputs = inputs;
+        sim.watched = super::watch::functionals(&model, &inputs);
         sim.phase = c.phase;
         sim.release_time = release;
         let h_max = sim.solver.max_step();
@@ -308,6 +313,10 @@ impl Simulator {
                     };
                     sim.solver.truncate_at(te, y);
                 }
+                if let Some((Some(_), te)) = sim.pending {
+                    sim.event_rate =
+                        Some((te, crate::solver::OdeSystem::rhs(&seg, te, sim.solver.y())));
+                }
                 sim.x = if t == sim.solver.t() {
                     *sim.solver.y()
                 } else {
@@ -358,6 +367,20 @@ impl Simulator {
                 sight_w,
             });
         }
+        // The summary: possible records, which in a stepping launch (not one whose state was
+        // set from outside) reach the time now. (Whether a peak is at least the value now is
+        // not checked: inside a step the records take the dense output's rates, which differ
+        // from the equations' within the solver's error.)
+        if !c.summary.is_valid(TIME_BOUND) {
+            return Err("summary records are not finite, negative, or later than their end".into());
+        }
+        if matches!(c.solver, SolverRecord::Step(_)) && c.summary.until != t {
+            return Err(format!(
+                "summary records end at {}, not at the time {t}",
+                c.summary.until
+            ));
+        }
+        sim.summary = c.summary;
         // The equations must be finite where a stepping launch stands. (A state set from
         // outside, as in Model Exchange, may legitimately not be: a time set past a time
         // event the importer has not handled keeps the old piece of the thrust law; every

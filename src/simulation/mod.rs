@@ -4,6 +4,7 @@
 mod checkpoint;
 pub mod summary;
 pub mod thrust;
+pub mod watch;
 
 pub use checkpoint::{
     check_magnitude, Checkpoint, ExitRecord, SolverRecord, RTOL_RANGE, STATE_BOUND, TIME_BOUND,
@@ -14,7 +15,9 @@ use crate::model::{
     ExitValues, Inputs, Instant, Model, Outputs, ParamError, Params, Phase, Piece, State,
     Transition, STATES,
 };
+use crate::solver::extrema::Point;
 use crate::solver::{Direction, EventFunctions, OdeSystem, SolverError, Stats, Tolerances, Tsit5};
+use watch::{functionals, Functionals, Summary};
 
 /// The most solver steps one `advance_to` may take (a bound on its loop: at the default step
 /// cap a default launch needs a few hundred per simulated second).
@@ -81,6 +84,13 @@ pub struct Simulator {
     /// where events are handled (`settle`), so that up to a breakpoint, and at it until its
     /// event is handled, the thrust and the mass flow are the left limits.
     piece: Piece,
+    /// The summary outputs so far [eq:summary-outputs], and the watched quantities under the
+    /// present inputs.
+    summary: Summary,
+    watched: Functionals,
+    /// The rate from the equations at the end of the last step when an event cut it short
+    /// there (the left limit; the dense output's rate is the step's, not the equations').
+    event_rate: Option<(f64, State)>,
 }
 
 impl Simulator {
@@ -97,6 +107,18 @@ impl Simulator {
         if omega.is_finite() && omega > 0.0 {
             solver.set_max_step(1.0 / omega);
         }
+        let inputs = Inputs::default();
+        let watched = functionals(&model, &inputs);
+        let piece = model.schedule.piece_at(t0);
+        let dx = model.derivative(Instant::new(t0, piece), &x, Phase::Held, &inputs);
+        let summary = Summary::start(
+            &watched,
+            &Point {
+                t: t0,
+                y: &x,
+                dy: &dx,
+            },
+        );
         Ok(Self {
             model,
             solver,
@@ -110,8 +132,64 @@ impl Simulator {
             g: [1.0; EVENTS],
             pending: None,
             keep_step: false,
-            piece: model.schedule.piece_at(t0),
+            piece,
+            summary,
+            watched,
+            event_rate: None,
         })
+    }
+
+    /// The summary outputs so far.
+    pub fn summary(&self) -> &Summary {
+        &self.summary
+    }
+
+    /// Brings the summary up to `t`, inside the solver's last step, from its dense output.
+    fn watch_to(&mut self, t: f64) {
+        let from = self.summary.until;
+        let (t0, t1) = self.solver.last_step();
+        if !(t > from && from >= t0 && t <= t1.max(self.solver.t())) {
+            return;
+        }
+        let [ya, da, _] = self.solver.interpolate_jet(from);
+        let [yb, mut db, _] = self.solver.interpolate_jet(t);
+        if let Some((te, rate)) = self.event_rate {
+            if te == t {
+                db = rate;
+            }
+        }
+        let seg = Segment {
+            model: &self.model,
+            phase: self.phase,
+            inputs: &self.inputs,
+            piece: self.piece,
+        };
+        let mut exact = |t: f64, y: &State| seg.rhs(t, y);
+        self.summary.stretch(
+            &self.watched,
+            &self.solver,
+            &Point {
+                t: from,
+                y: &ya,
+                dy: &da,
+            },
+            &Point { t, y: &yb, dy: &db },
+            &mut exact,
+        );
+    }
+
+    /// Takes the current point into the summary (after a restart: the right limit of an
+    /// event, or the point a Model Exchange importer completed).
+    pub fn watch_point(&mut self) {
+        let dx = self.derivative();
+        self.summary.point(
+            &self.watched,
+            &Point {
+                t: self.t,
+                y: &self.x,
+                dy: &dx,
+            },
+        );
     }
 
     pub fn time(&self) -> f64 {
@@ -145,6 +223,7 @@ impl Simulator {
     pub fn set_inputs(&mut self, inputs: Inputs) {
         if inputs != self.inputs {
             self.inputs = inputs;
+            self.watched = functionals(&self.model, &inputs);
             self.restart_here();
             // The dynamics are unchanged but for the forcing: keep the step size.
             self.keep_step = true;
@@ -169,6 +248,7 @@ impl Simulator {
             .model
             .outputs(self.now(), x, self.phase, inputs, self.exit.as_ref());
         o.release_time = self.release_time.unwrap_or(0.0);
+        o.summary = self.summary.values();
         o
     }
 
@@ -283,10 +363,12 @@ impl Simulator {
                 if te > t_out {
                     self.t = t_out;
                     self.x = self.solver.interpolate(t_out);
+                    self.watch_to(t_out);
                     return Ok(reached);
                 }
                 self.t = te;
                 self.x = *self.solver.y();
+                self.watch_to(te);
                 self.pending = None;
                 self.needs_restart = true;
                 match index.and_then(|i| self.phase.transition(i)) {
@@ -312,6 +394,17 @@ impl Simulator {
                 self.keep_step = false;
                 self.g = seg.events(self.t, &self.x);
                 self.needs_restart = false;
+                self.event_rate = None;
+                self.summary.until = self.t;
+                let dx = *self.solver.derivative();
+                self.summary.point(
+                    &self.watched,
+                    &Point {
+                        t: self.t,
+                        y: &self.x,
+                        dy: &dx,
+                    },
+                );
             }
             // Served from the last step's interpolant when it covers t_out.
             if t_out <= self.solver.t() {
@@ -321,8 +414,11 @@ impl Simulator {
                     self.solver.interpolate(t_out)
                 };
                 self.t = t_out;
+                self.watch_to(t_out);
                 return Ok(reached);
             }
+            // The rest of the last step lies before t_out: take it in before the next step.
+            self.watch_to(self.solver.t());
             let hard = self.next_breakpoint_after(self.solver.t());
             let seg = Segment {
                 model: &self.model,
@@ -332,7 +428,10 @@ impl Simulator {
             };
             let mut g = self.g;
             match self.solver.step_events(&seg, hard, &mut g) {
-                Ok(Some((index, te))) => self.pending = Some((Some(index), te)),
+                Ok(Some((index, te))) => {
+                    self.pending = Some((Some(index), te));
+                    self.event_rate = Some((te, seg.rhs(te, self.solver.y())));
+                }
                 Ok(None) if self.solver.t() == hard => self.pending = Some((None, hard)),
                 Ok(None) => {}
                 Err(e) => {
@@ -342,6 +441,7 @@ impl Simulator {
                 }
             }
             self.g = g;
+            self.watch_to(self.solver.t().min(t_out));
             if reached == Advance::Reached {
                 let now = self.solver.t().min(t_out);
                 if let Some(at) = on_step(now) {

@@ -2,6 +2,7 @@
 //! Generic over a fixed-size state; knows nothing of the model it integrates.
 
 mod events;
+pub mod extrema;
 mod tsit5;
 
 pub use events::{find_root, Direction, Outcome};

@@ -4,6 +4,8 @@
 //! Nørsett, Wanner, Solving ODEs I, II.4). No heap allocation.
 #![allow(clippy::excessive_precision)] // the coefficients as published
 
+use std::ops::{Add, Mul, Sub};
+
 use nalgebra::SVector;
 
 use super::{OdeSystem, SolverError, Stats, Tolerances, MAX_REJECTIONS};
@@ -65,8 +67,13 @@ const E5: f64 = -0.582357165452555;
 const E6: f64 = 0.458082105929187;
 const E7: f64 = -1.0 / 66.0;
 
-// The dense-output weights b_i(θ), as in the paper: y(t + θh) = y + h Σ b_i(θ) k_i.
-fn dense_weights(s: f64) -> [f64; 7] {
+// The dense-output weights b_i(θ), as in the paper: y(t + θh) = y + h Σ b_i(θ) k_i. Generic
+// over the number type, so that the same lines give the weights' derivatives (with `Jet`).
+fn dense_weights<T>(s: T) -> [T; 7]
+where
+    T: Copy + Mul<Output = T> + Sub<f64, Output = T> + Add<f64, Output = T> + Sub<T, Output = T>,
+    f64: Mul<T, Output = T>,
+{
     let s2 = s * s;
     [
         -1.0530884977290216
@@ -80,6 +87,45 @@ fn dense_weights(s: f64) -> [f64; 7] {
         -34.87065786149660974 * s2 * (s - 1.2) * (s - 2.0 / 3.0),
         2.5 * s2 * (s - 1.0) * (s - 0.6),
     ]
+}
+
+/// A number with its first two derivatives (v, v', v''), for the weights' derivatives.
+#[derive(Clone, Copy, Debug)]
+struct Jet(f64, f64, f64);
+
+impl Mul for Jet {
+    type Output = Jet;
+    fn mul(self, o: Jet) -> Jet {
+        Jet(
+            self.0 * o.0,
+            self.1 * o.0 + self.0 * o.1,
+            self.2 * o.0 + 2.0 * self.1 * o.1 + self.0 * o.2,
+        )
+    }
+}
+impl Mul<Jet> for f64 {
+    type Output = Jet;
+    fn mul(self, o: Jet) -> Jet {
+        Jet(self * o.0, self * o.1, self * o.2)
+    }
+}
+impl Sub for Jet {
+    type Output = Jet;
+    fn sub(self, o: Jet) -> Jet {
+        Jet(self.0 - o.0, self.1 - o.1, self.2 - o.2)
+    }
+}
+impl Sub<f64> for Jet {
+    type Output = Jet;
+    fn sub(self, c: f64) -> Jet {
+        Jet(self.0 - c, self.1, self.2)
+    }
+}
+impl Add<f64> for Jet {
+    type Output = Jet;
+    fn add(self, c: f64) -> Jet {
+        Jet(self.0 + c, self.1, self.2)
+    }
 }
 
 // PI controller (Hairer's defaults).
@@ -463,9 +509,39 @@ impl<const N: usize> Tsit5<N> {
             + b[6] * d[7]
     }
 
+    /// The last step's dense output at `t` with its first two time derivatives: (y, y', y'').
+    /// y' is the step's derivative at its ends (the interpolant is C¹ there).
+    pub fn interpolate_jet(&self, t: f64) -> [SVector<f64, N>; 3] {
+        if self.h_prev == 0.0 {
+            return [self.dense[0], self.f, SVector::zeros()];
+        }
+        let h = self.h_prev;
+        let b = dense_weights(Jet((t - self.t_prev) / h, 1.0, 0.0));
+        let d = &self.dense;
+        let mut out = [d[0], SVector::zeros(), SVector::zeros()];
+        for (i, w) in b.iter().enumerate() {
+            out[0] += w.0 * d[i + 1];
+            out[1] += (w.1 / h) * d[i + 1];
+            out[2] += (w.2 / (h * h)) * d[i + 1];
+        }
+        out
+    }
+
+    /// y' at the integrator's current point (the next step's first stage; not after
+    /// `truncate_at`, which moves the point but keeps the stage).
+    pub fn derivative(&self) -> &SVector<f64, N> {
+        &self.f
+    }
+
     /// Moves the integrator to a point inside the last step (an event), to restart from.
     pub fn truncate_at(&mut self, t: f64, y: SVector<f64, N>) {
         self.t = t;
         self.y = y;
+    }
+}
+
+impl<const N: usize> super::extrema::Dense<N> for Tsit5<N> {
+    fn jet(&self, t: f64) -> [SVector<f64, N>; 3] {
+        self.interpolate_jet(t)
     }
 }

@@ -41,7 +41,7 @@ def test_five_presets_all_valid_ssv():
     assert sorted(NAMES) == sorted(["mistral-class", "piorun-class", "rbs70", "rbs70-closed-tube", "stinger-class"])
     for p in PRESETS:
         ps = read_ssv(str(p), validate=True)
-        assert len(ps.parameters) == 25, p
+        assert len(ps.parameters) == 27, p
         text = p.read_text()
         assert "Source" in text or "source" in text or "assumed" in text, p
 

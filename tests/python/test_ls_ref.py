@@ -112,7 +112,7 @@ def test_each_shipped_set_is_a_valid_ssv_of_the_fmus_parameters(fmu, tmp_path):
         z.extractall(tmp_path)
     for name in PRESETS:
         ps = read_ssv(str(tmp_path / DIR / f"{name}.ssv"), validate=True)
-        assert len(ps.parameters) == 25, name
+        assert len(ps.parameters) == 27, name
         for p in ps.parameters:
             v = variables[p.name]
             assert v.causality == "parameter", (name, p.name)

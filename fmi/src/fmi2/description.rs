@@ -28,7 +28,7 @@ pub fn model_description<M: Model>(generated: &str) -> FmiModelDescription {
         model_exchange: info.model_exchange.then(|| ModelExchange {
             model_identifier: info.identifier.into(),
             needs_execution_tool: false,
-            completed_integrator_step_not_needed: true,
+            completed_integrator_step_not_needed: !M::NEEDS_COMPLETED_INTEGRATOR_STEP,
             can_be_instantiated_only_once_per_process: false,
             can_not_use_memory_management_functions: true,
             can_get_and_set_fmu_state: true,

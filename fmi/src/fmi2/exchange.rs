@@ -79,8 +79,9 @@ pub unsafe fn completed_integrator_step<M: Model>(
 ) -> fmi2Status {
     // SAFETY: forwarded FMI contract for c and the two flags.
     unsafe {
-        with::<M>(c, &machine::COMPLETED_INTEGRATOR_STEP, |_| {
+        with::<M>(c, &machine::COMPLETED_INTEGRATOR_STEP, |inst| {
             flag(no_set_prior, "noSetFMUStatePriorToCurrentPoint")?;
+            inst.completed_integrator_step()?;
             let e = out(enter_event_mode, "enterEventMode")?;
             let t = out(terminate, "terminateSimulation")?;
             // Every event of the model is a state or time event: no step events.

@@ -33,6 +33,7 @@ pub fn model_description<M: Model>(generated: &str) -> FmiModelDescription {
             can_serialize_fmu_state: true,
             provides_directional_derivatives: true,
             provides_adjoint_derivatives: true,
+            needs_completed_integrator_step: M::NEEDS_COMPLETED_INTEGRATOR_STEP,
             ..ModelExchange::default()
         }),
         co_simulation: Some(CoSimulation {

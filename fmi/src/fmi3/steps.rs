@@ -204,8 +204,9 @@ pub unsafe fn completed_integrator_step<M: Model>(
 ) -> fmi3Status {
     // SAFETY: forwarded FMI contract for c and the two out-pointers.
     unsafe {
-        with::<M>(c, &machine::COMPLETED_INTEGRATOR_STEP, |_| {
+        with::<M>(c, &machine::COMPLETED_INTEGRATOR_STEP, |inst| {
             flag(no_set_prior, "noSetFMUStatePriorToCurrentPoint")?;
+            inst.completed_integrator_step()?;
             let e = out(enter_event_mode, "enterEventMode")?;
             let t = out(terminate, "terminateSimulation")?;
             *e = fmi3False;

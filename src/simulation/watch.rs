@@ -1,0 +1,138 @@
+//! The summary outputs [eq:summary-outputs]: the running peaks of the watched quantities, the
+//! first time of each, and the 5 % settling times, taken in along the integration from the
+//! solver's steps and dense output (the solver's extremum records), so that one step to the
+//! stop time gives a launch's whole summary.
+
+use crate::model::kinematics::{PHI_P, PHI_V, Y_P};
+use crate::model::{Inputs, Model, State, STATES};
+use crate::solver::extrema::{Dense, Linear, Measure, Point, Record};
+
+/// The watched quantities, in the order of the summary table.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Watched {
+    StandY,
+    StandPhi,
+    StandW,
+    StandAlpha,
+    StandA,
+    SightPhi,
+    SightW,
+    SightAlpha,
+    LegF1,
+    LegF2,
+}
+
+pub const WATCHED: usize = crate::model::outputs::SUMMARY_QUANTITIES;
+
+impl Watched {
+    pub const ALL: [Watched; WATCHED] = [
+        Watched::StandY,
+        Watched::StandPhi,
+        Watched::StandW,
+        Watched::StandAlpha,
+        Watched::StandA,
+        Watched::SightPhi,
+        Watched::SightW,
+        Watched::SightAlpha,
+        Watched::LegF1,
+        Watched::LegF2,
+    ];
+
+    /// The largest |f|, but the largest F for a leg (its peak load).
+    pub const fn measure(self) -> Measure {
+        match self {
+            Watched::LegF1 | Watched::LegF2 => Measure::Max,
+            _ => Measure::Abs,
+        }
+    }
+}
+
+/// The watched quantities as linear functions of the state and its rate.
+pub type Functionals = [Linear<STATES>; WATCHED];
+
+/// The quantities as linear functions of the state and its rate under `inputs`.
+pub fn functionals(model: &Model, inputs: &Inputs) -> Functionals {
+    let legs = model.leg_reactions_linear(inputs);
+    let leg = |(a, c): (State, f64)| Linear {
+        a,
+        b: State::zeros(),
+        c,
+    };
+    Watched::ALL.map(|w| match w {
+        Watched::StandY => Linear::state(Y_P),
+        Watched::StandPhi => Linear::state(PHI_P),
+        Watched::StandW => Linear::state(4 + PHI_P),
+        Watched::StandAlpha => Linear::rate(4 + PHI_P),
+        Watched::StandA => Linear::rate(4 + Y_P),
+        Watched::SightPhi => Linear::state(PHI_V),
+        Watched::SightW => Linear::state(4 + PHI_V),
+        Watched::SightAlpha => Linear::rate(4 + PHI_V),
+        Watched::LegF1 => leg(legs[0]),
+        Watched::LegF2 => leg(legs[1]),
+    })
+}
+
+/// The records of every watched quantity, and the time up to which they hold.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Summary {
+    pub records: [Record; WATCHED],
+    pub until: f64,
+}
+
+impl Summary {
+    /// The records of a run that starts at `p`.
+    pub fn start(f: &Functionals, p: &Point<STATES>) -> Self {
+        let mut records = [Record::default(); WATCHED];
+        for (k, w) in Watched::ALL.iter().enumerate() {
+            records[k] = Record::start(&f[k], w.measure(), p);
+        }
+        Self {
+            records,
+            until: p.t,
+        }
+    }
+
+    pub fn get(&self, w: Watched) -> &Record {
+        &self.records[w as usize]
+    }
+
+    /// Peak, time of the peak and settling time of each quantity, as the outputs carry them.
+    pub fn values(&self) -> [[f64; 3]; WATCHED] {
+        self.records.map(|r| [r.peak, r.time, r.last_above])
+    }
+
+    /// Takes in one point (an event's limit, a completed Model Exchange step).
+    pub fn point(&mut self, f: &Functionals, p: &Point<STATES>) {
+        for (k, w) in Watched::ALL.iter().enumerate() {
+            self.records[k].point(&f[k], w.measure(), p);
+        }
+        self.until = self.until.max(p.t);
+    }
+
+    /// Takes in the stretch from `p0` to `p1` of a step whose dense output is `dense`;
+    /// `exact` evaluates the state's rate from the equations.
+    pub fn stretch(
+        &mut self,
+        f: &Functionals,
+        dense: &dyn Dense<STATES>,
+        p0: &Point<STATES>,
+        p1: &Point<STATES>,
+        exact: &mut dyn FnMut(f64, &State) -> State,
+    ) {
+        let jets = [dense.jet(p0.t), dense.jet(p1.t)];
+        for (k, w) in Watched::ALL.iter().enumerate() {
+            self.records[k].step(&f[k], w.measure(), dense, p0, p1, &jets, exact);
+        }
+        self.until = p1.t;
+    }
+
+    /// Whether the records are possible ones: each valid up to `until`, which lies within
+    /// ±`bound`.
+    pub fn is_valid(&self, bound: f64) -> bool {
+        self.until.abs() <= bound
+            && Watched::ALL
+                .iter()
+                .zip(&self.records)
+                .all(|(w, r)| r.is_valid(w.measure(), self.until) && r.time >= -bound)
+    }
+}
