@@ -6,6 +6,7 @@ import subprocess
 import zipfile
 
 import fmpy
+import fmpy.validation
 import pytest
 from fmpy.fmi2 import FMU2Slave
 
@@ -48,6 +49,17 @@ INTERFACE = [
     (["motor.ve"], "m/s", "Parameters"), (["launch.elevation"], "rad", "Parameters"),
     (["launch.recoil"], "1", "Parameters"), (["launch.tFire"], "s", "Parameters"),
     (["g"], "m/s2", "Parameters"),
+    # Issue 13: the virtual accelerometer and the summary outputs (docs/physics.md §9).
+    (["sensor.along", "sensor.across"], "m", "Parameters"),
+    (["sensor.aAlong", "sensor.aAcross"], "m/s2", "Outputs"),
+    (["stand.yMax", "stand.phiMax", "stand.wMax", "stand.alphaMax", "stand.aMax"],
+     "m, rad, rad/s, rad/s2, m/s2", "Outputs"),
+    (["sight.phiMax", "sight.wMax", "sight.alphaMax"], "rad, rad/s, rad/s2", "Outputs"),
+    (["legs.F1Max", "legs.F2Max"], "N", "Outputs"),
+    ([f"{n}Time" for n in ("stand.yMax", "stand.phiMax", "stand.wMax", "stand.alphaMax", "stand.aMax",
+                          "sight.phiMax", "sight.wMax", "sight.alphaMax", "legs.F1Max", "legs.F2Max")],
+     "s", "Outputs"),
+    (["stand.phiSettle", "sight.phiSettle", "stand.aSettle"], "s", "Outputs"),
     (["ground.y1", "ground.y2"], "m", "Inputs"), (["ground.v1", "ground.v2"], "m/s", "Inputs"),
     (["stand.y", "stand.v", "stand.a"], "m, m/s, m/s2", "Outputs"),
     (["stand.phi", "stand.w", "stand.alpha"], "rad, rad/s, rad/s2", "Outputs"),
@@ -131,7 +143,9 @@ def test_xml_agrees_with_binary(fmu_path, model_description, reference):
         if v.causality == "parameter":
             got = fmu.getReal([v.valueReference])[0]
             assert got == float(v.start), v.name
-            assert got == pytest.approx(meta["parameters"][v.name], rel=1e-15), v.name
+            # The reference data predate the accelerometer, whose position defaults to S_p.
+            expected = meta["parameters"].get(v.name, 0.0 if v.name.startswith("sensor.") else None)
+            assert got == pytest.approx(expected, rel=1e-15), v.name
     fmu.exitInitializationMode()
     by_name = {v.name: v.valueReference for v in model_description.modelVariables}
     f1, f2 = fmu.getReal([by_name["legs.F1"], by_name["legs.F2"]])
