@@ -8,7 +8,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::watch::Summary;
-use super::{Segment, Simulator};
+use super::{segment, Simulator};
 use crate::model::kinematics::X_R;
 use crate::model::{ExitValues, Inputs, Model, Params, Phase, Piece, State, STATES, STATE_SCALES};
 use crate::solver::{EventFunctions, Stats, StepRecord};
@@ -219,7 +219,7 @@ impl Simulator {
                 sim.x = x;
                 sim.solver
                     .replay(
-                        &segment_at(&model, c.phase, &inputs, piece),
+                        &segment(&model, c.phase, &inputs, piece),
                         &StepRecord {
                             rtol,
                             t_prev: t,
@@ -279,7 +279,7 @@ impl Simulator {
                 }
                 // The piece is the one taken at the step's start (steps stop at breakpoints).
                 sim.piece = model.schedule.piece_at(t_prev);
-                let seg = segment_at(&model, c.phase, &inputs, sim.piece);
+                let seg = segment(&model, c.phase, &inputs, sim.piece);
                 sim.solver.replay(&seg, &r).map_err(|e| e.to_string())?;
                 check_state(
                     sim.solver.y(),
@@ -311,11 +311,7 @@ impl Simulator {
                     } else {
                         sim.solver.interpolate(te)
                     };
-                    sim.solver.truncate_at(te, y);
-                }
-                if let Some((Some(_), te)) = sim.pending {
-                    sim.event_rate =
-                        Some((te, crate::solver::OdeSystem::rhs(&seg, te, sim.solver.y())));
+                    sim.solver.truncate_at(&seg, te, y);
                 }
                 sim.x = if t == sim.solver.t() {
                     *sim.solver.y()
@@ -388,7 +384,7 @@ impl Simulator {
         if matches!(c.solver, SolverRecord::Restart { .. }) {
             return Ok(sim);
         }
-        let seg = segment_at(&model, c.phase, &inputs, sim.piece);
+        let seg = segment(&model, c.phase, &inputs, sim.piece);
         let dx = crate::solver::OdeSystem::rhs(&seg, t, &sim.x);
         let g = seg.events(t, &sim.x);
         if !dx.iter().chain(g.iter()).all(|v| v.is_finite()) {
@@ -399,15 +395,5 @@ impl Simulator {
             return Err("the outputs are not finite at the restored state".into());
         }
         Ok(sim)
-    }
-}
-
-/// The segment the solver integrates on: the phase, the inputs and the thrust-law piece.
-fn segment_at<'a>(model: &'a Model, phase: Phase, inputs: &'a Inputs, piece: Piece) -> Segment<'a> {
-    Segment {
-        model,
-        phase,
-        inputs,
-        piece,
     }
 }

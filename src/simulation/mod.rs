@@ -43,6 +43,16 @@ struct Segment<'a> {
     piece: Piece,
 }
 
+/// The segment the solver integrates on: the phase, the inputs and the thrust-law piece.
+fn segment<'a>(model: &'a Model, phase: Phase, inputs: &'a Inputs, piece: Piece) -> Segment<'a> {
+    Segment {
+        model,
+        phase,
+        inputs,
+        piece,
+    }
+}
+
 impl OdeSystem<STATES> for Segment<'_> {
     fn rhs(&self, t: f64, y: &State) -> State {
         self.model
@@ -88,9 +98,6 @@ pub struct Simulator {
     /// present inputs.
     summary: Summary,
     watched: Functionals,
-    /// The rate from the equations at the end of the last step when an event cut it short
-    /// there (the left limit; the dense output's rate is the step's, not the equations').
-    event_rate: Option<(f64, State)>,
 }
 
 impl Simulator {
@@ -135,7 +142,6 @@ impl Simulator {
             piece,
             summary,
             watched,
-            event_rate: None,
         })
     }
 
@@ -151,31 +157,16 @@ impl Simulator {
         if !(t > from && from >= t0 && t <= t1.max(self.solver.t())) {
             return;
         }
-        let [ya, da, _] = self.solver.interpolate_jet(from);
-        let [yb, mut db, _] = self.solver.interpolate_jet(t);
-        if let Some((te, rate)) = self.event_rate {
-            if te == t {
-                db = rate;
-            }
+        let mut end = self.solver.interpolate_jet(t);
+        if t == self.solver.t() {
+            // The equations' rate there: the step's last stage, or at an event the left limit.
+            end[1] = *self.solver.derivative();
         }
-        let seg = Segment {
-            model: &self.model,
-            phase: self.phase,
-            inputs: &self.inputs,
-            piece: self.piece,
-        };
+        let jets = [self.solver.interpolate_jet(from), end];
+        let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
         let mut exact = |t: f64, y: &State| seg.rhs(t, y);
-        self.summary.stretch(
-            &self.watched,
-            &self.solver,
-            &Point {
-                t: from,
-                y: &ya,
-                dy: &da,
-            },
-            &Point { t, y: &yb, dy: &db },
-            &mut exact,
-        );
+        self.summary
+            .stretch(&self.watched, &self.solver, (from, t), &jets, &mut exact);
     }
 
     /// Takes the current point into the summary (after a restart: the right limit of an
@@ -380,12 +371,7 @@ impl Simulator {
             if self.needs_restart {
                 // The piece of the thrust law from here, and transitions already due here.
                 self.settle();
-                let seg = Segment {
-                    model: &self.model,
-                    phase: self.phase,
-                    inputs: &self.inputs,
-                    piece: self.piece,
-                };
+                let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
                 if self.keep_step {
                     self.solver.resume(&seg, self.t, self.x);
                 } else {
@@ -394,7 +380,6 @@ impl Simulator {
                 self.keep_step = false;
                 self.g = seg.events(self.t, &self.x);
                 self.needs_restart = false;
-                self.event_rate = None;
                 self.summary.until = self.t;
                 let dx = *self.solver.derivative();
                 self.summary.point(
@@ -420,18 +405,10 @@ impl Simulator {
             // The rest of the last step lies before t_out: take it in before the next step.
             self.watch_to(self.solver.t());
             let hard = self.next_breakpoint_after(self.solver.t());
-            let seg = Segment {
-                model: &self.model,
-                phase: self.phase,
-                inputs: &self.inputs,
-                piece: self.piece,
-            };
+            let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
             let mut g = self.g;
             match self.solver.step_events(&seg, hard, &mut g) {
-                Ok(Some((index, te))) => {
-                    self.pending = Some((Some(index), te));
-                    self.event_rate = Some((te, seg.rhs(te, self.solver.y())));
-                }
+                Ok(Some((index, te))) => self.pending = Some((Some(index), te)),
                 Ok(None) if self.solver.t() == hard => self.pending = Some((None, hard)),
                 Ok(None) => {}
                 Err(e) => {

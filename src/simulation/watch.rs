@@ -109,21 +109,31 @@ impl Summary {
         self.until = self.until.max(p.t);
     }
 
-    /// Takes in the stretch from `p0` to `p1` of a step whose dense output is `dense`;
+    /// Takes in the stretch from `t0` to `t1` of a step whose dense output is `dense`, given
+    /// (y, y', y'') at both ends (y' there is the one to count: the equations' where known);
     /// `exact` evaluates the state's rate from the equations.
     pub fn stretch(
         &mut self,
         f: &Functionals,
         dense: &dyn Dense<STATES>,
-        p0: &Point<STATES>,
-        p1: &Point<STATES>,
+        (t0, t1): (f64, f64),
+        jets: &[[State; 3]; 2],
         exact: &mut dyn FnMut(f64, &State) -> State,
     ) {
-        let jets = [dense.jet(p0.t), dense.jet(p1.t)];
+        let p0 = Point {
+            t: t0,
+            y: &jets[0][0],
+            dy: &jets[0][1],
+        };
+        let p1 = Point {
+            t: t1,
+            y: &jets[1][0],
+            dy: &jets[1][1],
+        };
         for (k, w) in Watched::ALL.iter().enumerate() {
-            self.records[k].step(&f[k], w.measure(), dense, p0, p1, &jets, exact);
+            self.records[k].step(&f[k], w.measure(), dense, &p0, &p1, jets, exact);
         }
-        self.until = p1.t;
+        self.until = t1;
     }
 
     /// Whether the records are possible ones: each valid up to `until`, which lies within

@@ -95,7 +95,7 @@ impl<const N: usize> Tsit5<N> {
             } else {
                 self.interpolate(t)
             };
-            self.truncate_at(t, y);
+            self.truncate_at(sys, t, y);
         }
         Ok(first)
     }

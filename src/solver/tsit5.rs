@@ -527,16 +527,18 @@ impl<const N: usize> Tsit5<N> {
         out
     }
 
-    /// y' at the integrator's current point (the next step's first stage; not after
-    /// `truncate_at`, which moves the point but keeps the stage).
+    /// y' at the integrator's current point (the next step's first stage).
     pub fn derivative(&self) -> &SVector<f64, N> {
         &self.f
     }
 
-    /// Moves the integrator to a point inside the last step (an event), to restart from.
-    pub fn truncate_at(&mut self, t: f64, y: SVector<f64, N>) {
+    /// Moves the integrator to a point inside the last step (an event), to restart from; y'
+    /// there is evaluated from `sys` (not counted in the statistics: it is the event's, and a
+    /// restored integrator evaluates it again).
+    pub fn truncate_at<S: OdeSystem<N>>(&mut self, sys: &S, t: f64, y: SVector<f64, N>) {
         self.t = t;
         self.y = y;
+        self.f = sys.rhs(t, &y);
     }
 }
 

@@ -9,6 +9,20 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 REFERENCE = ROOT / "tests" / "reference" / "data"
 FMU = ROOT / "target" / "fmu" / "ShoradLaunch.fmu"
+CLI = ROOT / "target" / "release" / "shorad-launch"
+
+
+def cli_launch(preset, tmp_path, tolerance, stop):
+    """The command line's launch with `preset` at 1 ms outputs: its CSV as numpy columns."""
+    import subprocess
+    assert CLI.is_file(), f"{CLI} missing: run `cargo run --release` first"
+    out = tmp_path / "cli.csv"
+    subprocess.run([str(CLI), "--preset", preset, "--step", "0.001", "--tolerance", str(tolerance),
+                    "--stop", str(stop), "--csv", str(out), "--quiet"],
+                   check=True, capture_output=True, timeout=300)
+    with open(out, newline="") as f:
+        table = list(csv.reader(f))
+    return {n: np.array([float(r[i]) for r in table[1:]]) for i, n in enumerate(table[0])}
 
 
 @pytest.fixture(scope="session")

@@ -6,10 +6,8 @@ role "parameter" and type application/x-ssp-parameter-set. Each shipped set is a
 FMU's own parameters (names, units, declared ranges), the one labelled "default" is the model
 description's start values, and fmpy applying a set from inside the FMI 3.0 FMU gives the
 command line's launch with that preset to 1e-9 of peak."""
-import csv
 import pathlib
 import posixpath
-import subprocess
 import zipfile
 
 import fmpy
@@ -19,10 +17,9 @@ from fmpy import simulate_fmu
 from fmpy.ssp.ssd import read_ssv
 from lxml import etree
 
-from conftest import ROOT
+from conftest import ROOT, cli_launch
 
 FMUS = [ROOT / "target" / "fmu" / "ShoradLaunch.fmu", ROOT / "target" / "fmu" / "ShoradLaunch-fmi3.fmu"]
-CLI = ROOT / "target" / "release" / "shorad-launch"
 DIR = "extra/org.fmi-standard.fmi-ls-ref"
 MANIFEST = f"{DIR}/fmi-ls-manifest.xml"
 PRESETS = sorted(p.stem for p in (ROOT / "presets").glob("*.ssv"))
@@ -135,12 +132,7 @@ def test_fmpy_applying_a_set_from_inside_the_fmi3_fmu_gives_the_clis_launch(name
     with zipfile.ZipFile(fmu) as z:
         (tmp_path / "set.ssv").write_bytes(z.read(f"{DIR}/{name}.ssv"))
     values = {p.name: float(p.value) for p in read_ssv(str(tmp_path / "set.ssv")).parameters}
-    out = tmp_path / "cli.csv"
-    subprocess.run([str(CLI), "--preset", name, "--step", "0.001", "--tolerance", "1e-10", "--stop", "1",
-                    "--csv", str(out), "--quiet"], check=True, capture_output=True, timeout=300)
-    with open(out, newline="") as f:
-        rows = list(csv.reader(f))
-    cli = {n: np.array([float(r[i]) for r in rows[1:]]) for i, n in enumerate(rows[0])}
+    cli = cli_launch(name, tmp_path, tolerance=1e-10, stop=1)
     names = [n for n in cli if n not in ("time", "missile.travelled")]
     r = simulate_fmu(str(fmu), stop_time=1.0, output_interval=1e-3, relative_tolerance=1e-10,
                      start_values=values, output=names)

@@ -1,20 +1,16 @@
 """target/fmu/ShoradLaunch.ssp (the FMI 2.0 FMU, every preset, an SSD binding one): valid
 against the SSP 1.0 schemas fmpy bundles, and libcosim's run of it with each preset bound gives
 the command line's launch with that preset to 1e-9 of each output's peak."""
-import csv
 import pathlib
-import shutil
-import subprocess
 import zipfile
 
 import numpy as np
 import pytest
 from fmpy.ssp.ssd import read_ssd
 
-from conftest import ROOT
+from conftest import ROOT, cli_launch
 
 SSP = ROOT / "target" / "fmu" / "ShoradLaunch.ssp"
-CLI = ROOT / "target" / "release" / "shorad-launch"
 NAMES = sorted(p.stem for p in (ROOT / "presets").glob("*.ssv"))
 SIGNALS = ["stand.a", "stand.phi", "sight.phi", "missile.v", "legs.F1", "legs.F2"]
 
@@ -51,12 +47,7 @@ def test_libcosim_with_each_preset_bound_gives_the_clis_launch(name, tmp_path):
         rows.append(observer.last_real_values(slave, [refs[n] for n in SIGNALS]))
     ours = np.array(rows)
     # libcosim sets no tolerance: the FMU's default, 1e-6.
-    out = tmp_path / "cli.csv"
-    subprocess.run([str(CLI), "--preset", name, "--step", "0.001", "--tolerance", "1e-6", "--stop", "1",
-                    "--csv", str(out), "--quiet"], check=True, capture_output=True, timeout=300)
-    with open(out, newline="") as f:
-        table = list(csv.reader(f))
-    cli = {n: np.array([float(r[i]) for r in table[1:]]) for i, n in enumerate(table[0])}
+    cli = cli_launch(name, tmp_path, tolerance=1e-6, stop=1)
     for i, n in enumerate(SIGNALS):
         peak = np.max(np.abs(cli[n]))
         err = np.max(np.abs(ours[:, i] - cli[n][1:1001]))
