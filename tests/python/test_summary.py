@@ -5,6 +5,7 @@ tests/reference/summary/). Every summary output of the FMU, both FMI versions, a
 relative (times to 1e-6 of the run), whatever the communication grid; the accelerometer's
 samples to 1e-9 of their peak."""
 import csv
+import subprocess
 import json
 
 import numpy as np
@@ -65,3 +66,41 @@ def test_the_accelerometer_matches_the_reference():
     for n in ("sensor.aAlong", "sensor.aAcross"):
         err = np.max(np.abs(r[n] - ref[n])) / np.max(np.abs(ref[n]))
         assert err < 1e-9, (n, err)
+
+
+# The main job's printed summary (--json): its rows are the FMU's summary outputs, and its
+# dominant frequency is the windowed-DTFT maximum of [eq:summary] from the 1 ms samples.
+ROWS = {"release time": "missile.tRelease", "exit time": "missile.tExit", "exit speed": "missile.vExit",
+        "sight.phi at exit": "sight.phiExit", "sight.w at exit": "sight.wExit",
+        "max |stand.phi|": "stand.phiMax", "max |stand.w|": "stand.wMax",
+        "max |stand.alpha|": "stand.alphaMax", "max |sight.phi|": "sight.phiMax",
+        "max |sight.w|": "sight.wMax", "max |sight.alpha|": "sight.alphaMax",
+        "max |stand.a|": "stand.aMax", "max |stand.y|": "stand.yMax", "max legs.F1": "legs.F1Max",
+        "max legs.F2": "legs.F2Max", "5% settling of stand.phi": "stand.phiSettle",
+        "5% settling of sight.phi": "sight.phiSettle", "5% settling of stand.a": "stand.aSettle"}
+
+
+@pytest.mark.parametrize("case", [c for c in CASES if c["name"] in ("default", "stiff-legs", "stinger-class")],
+                         ids=lambda c: c["name"])
+@pytest.mark.parametrize("fmi,step", [("2", "1e-4"), ("3", "1e-3")])
+def test_the_main_jobs_summary_is_the_reference_summary(case, fmi, step):
+    from conftest import CLI
+    args = [str(CLI), "--json", "--quiet", "--fmi", fmi, "--step", step]
+    for k, v in case["overrides"].items():
+        args += ["--set", f"{k}={v!r}"]
+    r = subprocess.run(args, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    rows = {row["name"]: row for row in json.loads(r.stdout)["rows"]}
+    ref = case["summary"]
+    assert set(ROWS) <= set(rows), set(ROWS) - set(rows)
+    for name, key in ROWS.items():
+        v, want = rows[name]["value"], ref[key]
+        scale = 3.0 if key.endswith(("Time", "Settle")) or key.startswith("missile.t") else abs(want)
+        assert abs(v - want) <= 1e-6 * scale, (name, v, want)
+        if rows[name]["at"] is not None:
+            assert abs(rows[name]["at"] - ref[key + "Time"]) <= 1e-6 * 3.0, (name, rows[name]["at"])
+    f = rows["f(stand.a) after exit"]["value"]
+    # Same estimator as the reference's (scipy's bounded Brent on the same samples) ...
+    assert abs(f - case["dominant_frequency"]) <= 1e-5, (f, case["dominant_frequency"])
+    # ... and within 0.01 Hz of the damped frequency of the linearised dominant mode.
+    assert abs(f - case["dominant_frequency_linear"]) < 0.01, (f, case["dominant_frequency_linear"])

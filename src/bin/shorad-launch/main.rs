@@ -208,7 +208,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
         wall * 1e3,
         cli.stop / wall
     ));
-    let mut summary = Summary::of(&tr, params.missile_x0);
+    let every = outputs::rows_per_interval(cli.step);
+    let mut summary = Summary::of(&tr, params.missile_x0, every);
     if cli.preset.as_deref().is_some_and(|p| p != "rbs70") || !cli.set.is_empty() {
         // The paper's figures are those of the RBS-70 launch only.
         for r in &mut summary.rows {
