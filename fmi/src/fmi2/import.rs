@@ -195,6 +195,7 @@ pub struct Library {
     enter_init: Simple,
     exit_init: Simple,
     terminate: Simple,
+    reset: Simple,
     get_real: GetReal,
     set_real: SetReal,
     do_step: DoStep,
@@ -222,6 +223,7 @@ impl Library {
                     enter_init: crate::dl::function(handle, c"fmi2EnterInitializationMode")?,
                     exit_init: crate::dl::function(handle, c"fmi2ExitInitializationMode")?,
                     terminate: crate::dl::function(handle, c"fmi2Terminate")?,
+                    reset: crate::dl::function(handle, c"fmi2Reset")?,
                     get_real: crate::dl::function(handle, c"fmi2GetReal")?,
                     do_step: crate::dl::function(handle, c"fmi2DoStep")?,
                     set_real: crate::dl::function(handle, c"fmi2SetReal")?,
@@ -355,6 +357,14 @@ impl<'a> Instance<'a> {
             check((self.lib.enter_init)(self.c), "fmi2EnterInitializationMode")?;
             check((self.lib.exit_init)(self.c), "fmi2ExitInitializationMode")
         }
+    }
+
+    /// Back to the state right after instantiation (fmi2Reset): start values, time 0.
+    pub fn reset(&mut self) -> Result<(), String> {
+        // SAFETY: live instance.
+        check(unsafe { (self.lib.reset)(self.c) }, "fmi2Reset")?;
+        self.time = 0.0;
+        Ok(())
     }
 
     /// Steps from the current time to `t` (given as k * h by the caller, so that no

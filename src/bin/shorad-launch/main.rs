@@ -17,6 +17,7 @@ mod package;
 mod plot;
 mod presets;
 mod ssv;
+mod staging;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -47,36 +48,6 @@ fn emit(text: &str) {
 
 fn input<T>(r: Result<T, String>) -> Result<T, Failure> {
     r.map_err(Failure::Input)
-}
-
-/// Extracts the binary from the FMU, so that the run uses what was packaged.
-fn unpack_binary(fmu: &Path, platform: &str, dir: &Path) -> Result<PathBuf, Failure> {
-    let mut zip = zip::ZipArchive::new(std::fs::File::open(fmu)?)?;
-    let name = format!("binaries/{platform}/{MODEL_IDENTIFIER}.so");
-    let mut entry = zip.by_name(&name)?;
-    let path = dir.join(&name);
-    std::fs::create_dir_all(path.parent().expect("has a parent"))?;
-    std::io::copy(&mut entry, &mut std::fs::File::create(&path)?)?;
-    Ok(path)
-}
-
-/// Builds the cdylib (`cargo run` builds only the rlib the binary links) with the same cargo
-/// and profile as this binary; a no-op when it is up to date.
-fn build_cdylib(profile_dir: &Path) -> Result<PathBuf, Failure> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| env!("CARGO").to_string());
-    let mut cmd = std::process::Command::new(cargo);
-    cmd.args(["build", "--quiet", "--lib", "--manifest-path"])
-        .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml"));
-    if !cfg!(debug_assertions) {
-        cmd.arg("--release");
-    }
-    let status = cmd.status()?;
-    if !status.success() {
-        return Err(Failure::Run(format!(
-            "building the FMU library failed: {status}"
-        )));
-    }
-    Ok(profile_dir.join("libshorad_launch.so"))
 }
 
 /// The checks of the run's options that need no parameters.
@@ -156,39 +127,18 @@ fn run(cli: Cli) -> Result<(), Failure> {
     let (values, params) = input(presets::resolve(cli.preset.as_deref(), &cli.set))?;
     let default_run = std::env::args().len() == 1;
 
-    let exe = std::env::current_exe()?;
-    let profile_dir = exe.parent().ok_or("no executable directory")?;
-    let out = profile_dir
-        .parent()
-        .ok_or("no target directory")?
-        .join("fmu");
-    let so = build_cdylib(profile_dir)?;
-    let figure = package::default_figure()?;
-    let fmu2 = out.join(format!("{MODEL_IDENTIFIER}.fmu"));
-    let xml = package::build(package::Fmi::V2, &so, &fmu2, &figure)?;
-    std::fs::write(out.join("modelDescription.xml"), &xml)?;
-    let fmu3 = out.join(format!("{MODEL_IDENTIFIER}-fmi3.fmu"));
-    let xml3 = package::build(package::Fmi::V3, &so, &fmu3, &figure)?;
-    std::fs::write(out.join("modelDescription-fmi3.xml"), &xml3)?;
     let say = |s: String| {
         if !cli.quiet && !cli.json {
             emit(&s);
         }
     };
-    let ssp = out.join(format!("{MODEL_IDENTIFIER}.ssp"));
-    package::build_ssp(&fmu2, &ssp, "rbs70")?;
-    say(format!(
-        "packaged {}\npackaged {}\npackaged {}",
-        fmu2.display(),
-        fmu3.display(),
-        ssp.display()
-    ));
+    let package::Packaged { out, fmu2, fmu3 } = package::all(&say)?;
 
     let (fmu, platform) = match cli.fmi {
         3 => (&fmu3, fmi::package::FMI3_PLATFORM),
         _ => (&fmu2, fmi::package::FMI2_PLATFORM),
     };
-    let binary = unpack_binary(fmu, platform, &out.join("unpacked"))?;
+    let binary = package::unpack_binary(fmu, platform, &out.join("unpacked"))?;
     let run = launch::Run {
         fmi: cli.fmi,
         values: &values,
@@ -223,7 +173,6 @@ fn run(cli: Cli) -> Result<(), Failure> {
     }
 
     // Every file goes to a temporary name first and is renamed only when all are written.
-    let mut files: Vec<(PathBuf, PathBuf)> = Vec::new();
     let csv = cli
         .csv
         .clone()
@@ -233,40 +182,20 @@ fn run(cli: Cli) -> Result<(), Failure> {
         plots.push(out.join(format!("{MODEL_IDENTIFIER}_default.svg")));
         plots.push(out.join(format!("{MODEL_IDENTIFIER}_default.png")));
     }
-    let staged = |p: &Path| -> PathBuf {
-        let mut name = p.file_name().unwrap_or_default().to_os_string();
-        name.push(".part");
-        p.with_file_name(name)
-    };
-    let result = (|| -> Result<(), Failure> {
-        if let Some(c) = &csv {
-            let tmp = staged(c);
-            outputs::write_csv(&tr, cli.step, &tmp)?;
-            files.push((tmp, c.clone()));
-        }
-        let events = launch::events(&tr);
-        for p in &plots {
-            let tmp = staged(p).with_extension(format!(
-                "part.{}",
-                p.extension().and_then(|e| e.to_str()).unwrap_or("")
-            ));
-            plot::write(&tr, &events, &format!("ShoradLaunch: {name} launch"), &tmp)?;
-            files.push((tmp, p.clone()));
-        }
-        Ok(())
-    })();
-    if let Err(e) = result {
-        for (tmp, _) in &files {
-            let _ = std::fs::remove_file(tmp);
-        }
-        return Err(e);
+    let mut files = staging::Staging::default();
+    if let Some(c) = &csv {
+        outputs::write_csv(&tr, cli.step, &files.path(c))?;
     }
-    for (tmp, dest) in &files {
-        std::fs::rename(tmp, dest)?;
+    let events = launch::events(&tr);
+    for p in &plots {
+        let title = format!("ShoradLaunch: {name} launch");
+        plot::write(&tr, &events, &title, &files.path(p))?;
+    }
+    for dest in files.commit()? {
         say(format!("wrote {}", dest.display()));
     }
     if default_run {
-        let lib = fmi::fmi2::import::Library::load(&unpack_binary(
+        let lib = fmi::fmi2::import::Library::load(&package::unpack_binary(
             &fmu2,
             fmi::package::FMI2_PLATFORM,
             &out.join("unpacked"),

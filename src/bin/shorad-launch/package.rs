@@ -1,9 +1,78 @@
 //! The packaging step: the model description from the variable table, the documentation
 //! (rendered from docs/), and the cdylib, zipped into an FMU by the generic layer.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use shorad_launch::fmu::{Launcher, MODEL_IDENTIFIER};
+
+/// Where the packaged files are: target/fmu and the two FMUs in it.
+pub struct Packaged {
+    pub out: PathBuf,
+    pub fmu2: PathBuf,
+    pub fmu3: PathBuf,
+}
+
+/// Builds the library and packages target/fmu/ShoradLaunch.fmu (FMI 2.0),
+/// ShoradLaunch-fmi3.fmu (FMI 3.0), their model descriptions and the .ssp; `say` reports what
+/// was written.
+pub fn all(say: &dyn Fn(String)) -> Result<Packaged, Box<dyn std::error::Error>> {
+    let exe = std::env::current_exe()?;
+    let profile_dir = exe.parent().ok_or("no executable directory")?;
+    let out = profile_dir
+        .parent()
+        .ok_or("no target directory")?
+        .join("fmu");
+    let so = build_cdylib(profile_dir)?;
+    let figure = default_figure()?;
+    let fmu2 = out.join(format!("{MODEL_IDENTIFIER}.fmu"));
+    let xml = build(Fmi::V2, &so, &fmu2, &figure)?;
+    std::fs::write(out.join("modelDescription.xml"), &xml)?;
+    let fmu3 = out.join(format!("{MODEL_IDENTIFIER}-fmi3.fmu"));
+    let xml3 = build(Fmi::V3, &so, &fmu3, &figure)?;
+    std::fs::write(out.join("modelDescription-fmi3.xml"), &xml3)?;
+    let ssp = out.join(format!("{MODEL_IDENTIFIER}.ssp"));
+    build_ssp(&fmu2, &ssp, "rbs70")?;
+    say(format!(
+        "packaged {}\npackaged {}\npackaged {}",
+        fmu2.display(),
+        fmu3.display(),
+        ssp.display()
+    ));
+    Ok(Packaged { out, fmu2, fmu3 })
+}
+
+/// Extracts the binary from the FMU, so that the run uses what was packaged.
+pub fn unpack_binary(fmu: &Path, platform: &str, dir: &Path) -> Result<PathBuf, String> {
+    let fail = |e: &dyn std::fmt::Display| format!("cannot unpack {}: {e}", fmu.display());
+    let file = std::fs::File::open(fmu).map_err(|e| fail(&e))?;
+    let mut zip = zip::ZipArchive::new(file).map_err(|e| fail(&e))?;
+    let name = format!("binaries/{platform}/{MODEL_IDENTIFIER}.so");
+    let mut entry = zip.by_name(&name).map_err(|e| fail(&e))?;
+    let path = dir.join(&name);
+    std::fs::create_dir_all(path.parent().expect("has a parent")).map_err(|e| fail(&e))?;
+    let mut to = std::fs::File::create(&path).map_err(|e| fail(&e))?;
+    std::io::copy(&mut entry, &mut to).map_err(|e| fail(&e))?;
+    Ok(path)
+}
+
+/// Builds the cdylib (`cargo run` builds only the rlib the binary links) with the same cargo
+/// and profile as this binary; a no-op when it is up to date.
+fn build_cdylib(profile_dir: &Path) -> Result<PathBuf, String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| env!("CARGO").to_string());
+    let mut cmd = std::process::Command::new(cargo);
+    cmd.args(["build", "--quiet", "--lib", "--manifest-path"])
+        .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml"));
+    if !cfg!(debug_assertions) {
+        cmd.arg("--release");
+    }
+    let status = cmd
+        .status()
+        .map_err(|e| format!("cannot run cargo to build the FMU library: {e}"))?;
+    if !status.success() {
+        return Err(format!("building the FMU library failed: {status}"));
+    }
+    Ok(profile_dir.join("libshorad_launch.so"))
+}
 
 /// The FMI version of an FMU to build.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
