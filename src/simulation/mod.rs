@@ -157,16 +157,18 @@ impl Simulator {
         if !(t > from && from >= t0 && t <= t1.max(self.solver.t())) {
             return;
         }
-        let mut end = self.solver.interpolate_jet(t);
-        if t == self.solver.t() {
-            // The equations' rate there: the step's last stage, or at an event the left limit.
-            end[1] = *self.solver.derivative();
-        }
-        let jets = [self.solver.interpolate_jet(from), end];
+        // At an event that cut the step short, the equations' rate there (the left limit)
+        // counts; elsewhere the interpolant's (at the step's end, its last stage).
+        let end_rate = (t == self.solver.t() && t < t1).then(|| *self.solver.derivative());
         let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
         let mut exact = |t: f64, y: &State| seg.rhs(t, y);
-        self.summary
-            .stretch(&self.watched, &self.solver, (from, t), &jets, &mut exact);
+        self.summary.stretch(
+            &self.watched,
+            &self.solver,
+            (from, t),
+            end_rate.as_ref(),
+            &mut exact,
+        );
     }
 
     /// Takes the current point into the summary (after a restart: the right limit of an

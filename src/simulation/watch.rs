@@ -53,11 +53,7 @@ pub type Functionals = [Linear<STATES>; WATCHED];
 /// The quantities as linear functions of the state and its rate under `inputs`.
 pub fn functionals(model: &Model, inputs: &Inputs) -> Functionals {
     let legs = model.leg_reactions_linear(inputs);
-    let leg = |(a, c): (State, f64)| Linear {
-        a,
-        b: State::zeros(),
-        c,
-    };
+    let leg = |(a, c): (State, f64)| Linear::new(a, State::zeros(), c);
     Watched::ALL.map(|w| match w {
         Watched::StandY => Linear::state(Y_P),
         Watched::StandPhi => Linear::state(PHI_P),
@@ -109,29 +105,30 @@ impl Summary {
         self.until = self.until.max(p.t);
     }
 
-    /// Takes in the stretch from `t0` to `t1` of a step whose dense output is `dense`, given
-    /// (y, y', y'') at both ends (y' there is the one to count: the equations' where known);
-    /// `exact` evaluates the state's rate from the equations.
+    /// Takes in the stretch from `t0` to `t1` of a step whose dense output is `dense`.
+    /// `end_rate`, where the stretch ends at an event, is the state's rate there from the
+    /// equations (the left limit), which counts instead of the interpolant's; `exact`
+    /// evaluates the state's rate from the equations.
     pub fn stretch(
         &mut self,
         f: &Functionals,
         dense: &dyn Dense<STATES>,
         (t0, t1): (f64, f64),
-        jets: &[[State; 3]; 2],
+        end_rate: Option<&State>,
         exact: &mut dyn FnMut(f64, &State) -> State,
     ) {
-        let p0 = Point {
-            t: t0,
-            y: &jets[0][0],
-            dy: &jets[0][1],
-        };
-        let p1 = Point {
-            t: t1,
-            y: &jets[1][0],
-            dy: &jets[1][1],
-        };
+        let y = dense.components();
+        // What the equations' rate at the end changes of each quantity's value and slope.
+        let delta = end_rate.map(|r| r - y.rate(t1));
         for (k, w) in Watched::ALL.iter().enumerate() {
-            self.records[k].step(&f[k], w.measure(), dense, &p0, &p1, jets, exact);
+            let along = f[k].along(&y);
+            let (mut f1, mut s1) = (along.value(t1), along.slope(t1));
+            if let Some(d) = &delta {
+                f1 += f[k].b().dot(d);
+                s1 += f[k].a().dot(d);
+            }
+            let ends = [(t0, along.value(t0), along.slope(t0)), (t1, f1, s1)];
+            self.records[k].step(&f[k], w.measure(), &along, ends, dense, exact);
         }
         self.until = t1;
     }

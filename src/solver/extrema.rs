@@ -4,47 +4,96 @@
 //! where the quantity's derivative changes sign; the ends of each step count as they are given
 //! (so one-sided limits at an event count on both sides). Knows nothing of the model.
 
-use nalgebra::SVector;
+use nalgebra::{SMatrix, SVector};
 
 use super::find_root;
+use super::polynomial::{Poly, TERMS};
 
 /// A watched quantity f = c + a·y + b·y', with f' = a·y' + b·y''.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Linear<const N: usize> {
-    pub a: SVector<f64, N>,
-    pub b: SVector<f64, N>,
-    pub c: f64,
+    a: SVector<f64, N>,
+    b: SVector<f64, N>,
+    c: f64,
+    /// The components where a, and then b, is not zero (most quantities are one component).
+    nonzero: [(usize, usize); N],
+    na: usize,
+    nb: usize,
 }
 
 impl<const N: usize> Linear<N> {
+    pub fn new(a: SVector<f64, N>, b: SVector<f64, N>, c: f64) -> Self {
+        let mut nonzero = [(0, 0); N];
+        let (mut na, mut nb) = (0, 0);
+        for k in 0..N {
+            if a[k] != 0.0 {
+                nonzero[na].0 = k;
+                na += 1;
+            }
+            if b[k] != 0.0 {
+                nonzero[nb].1 = k;
+                nb += 1;
+            }
+        }
+        Self {
+            a,
+            b,
+            c,
+            nonzero,
+            na,
+            nb,
+        }
+    }
     /// The value of component `i` of the state.
     pub fn state(i: usize) -> Self {
         let mut a = SVector::zeros();
         a[i] = 1.0;
-        Self {
-            a,
-            b: SVector::zeros(),
-            c: 0.0,
-        }
+        Self::new(a, SVector::zeros(), 0.0)
     }
     /// The rate of component `i` of the state (the component of y').
     pub fn rate(i: usize) -> Self {
         let mut b = SVector::zeros();
         b[i] = 1.0;
-        Self {
-            a: SVector::zeros(),
-            b,
-            c: 0.0,
-        }
+        Self::new(SVector::zeros(), b, 0.0)
+    }
+    pub fn a(&self) -> &SVector<f64, N> {
+        &self.a
+    }
+    pub fn b(&self) -> &SVector<f64, N> {
+        &self.b
     }
     pub fn value(&self, y: &SVector<f64, N>, dy: &SVector<f64, N>) -> f64 {
-        self.c + self.a.dot(y) + self.b.dot(dy)
+        self.c + self.dot(y, dy)
     }
-    fn slope(&self, dy: &SVector<f64, N>, ddy: &SVector<f64, N>) -> f64 {
-        self.a.dot(dy) + self.b.dot(ddy)
+    /// a·u + b·v over the nonzero components.
+    fn dot(&self, u: &SVector<f64, N>, v: &SVector<f64, N>) -> f64 {
+        let a = self.nonzero[..self.na]
+            .iter()
+            .map(|&(k, _)| self.a[k] * u[k]);
+        let b = self.nonzero[..self.nb]
+            .iter()
+            .map(|&(_, k)| self.b[k] * v[k]);
+        a.chain(b).sum()
     }
-    fn uses_rate(&self) -> bool {
-        self.b.iter().any(|&v| v != 0.0)
+    pub fn uses_rate(&self) -> bool {
+        self.nb > 0
+    }
+
+    /// The quantity along a step, from the state's components along it (only those it uses).
+    pub fn along(&self, y: &Components<N>) -> Along {
+        let mut p = Poly::default();
+        p.0[0] = self.c;
+        for &(k, _) in &self.nonzero[..self.na] {
+            p.add_scaled(self.a[k], &y.component(k));
+        }
+        for &(_, k) in &self.nonzero[..self.nb] {
+            p.add_scaled(self.b[k] / y.h, &y.component(k).derivative());
+        }
+        Along {
+            t0: y.t0,
+            h: y.h,
+            poly: p,
+        }
     }
 }
 
@@ -74,9 +123,56 @@ pub struct Point<'a, const N: usize> {
     pub dy: &'a SVector<f64, N>,
 }
 
-/// The dense output of a step: t ↦ (y, y', y'').
+/// The state along one step's dense output, component by component:
+/// y_k(t) = Σ_j c[(k, j)] ((t − t0) / h)^j.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Components<const N: usize> {
+    pub t0: f64,
+    pub h: f64,
+    pub c: SMatrix<f64, N, TERMS>,
+}
+
+impl<const N: usize> Components<N> {
+    pub fn component(&self, k: usize) -> Poly {
+        Poly(std::array::from_fn(|j| self.c[(k, j)]))
+    }
+    /// y'(t) along the step.
+    pub fn rate(&self, t: f64) -> SVector<f64, N> {
+        let s = (t - self.t0) / self.h;
+        SVector::from_fn(|k, _| self.component(k).slope(s) / self.h)
+    }
+}
+
+/// A watched quantity along one step's dense output: f(t) = p((t − t0) / h).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Along {
+    pub t0: f64,
+    pub h: f64,
+    pub poly: Poly,
+}
+
+impl Along {
+    /// A quantity that stays at `value` (h is 1 so that nothing divides by zero).
+    pub fn constant(t0: f64, value: f64) -> Self {
+        let mut poly = Poly::default();
+        poly.0[0] = value;
+        Self { t0, h: 1.0, poly }
+    }
+    pub fn value(&self, t: f64) -> f64 {
+        self.poly.value((t - self.t0) / self.h)
+    }
+    pub fn slope(&self, t: f64) -> f64 {
+        self.poly.slope((t - self.t0) / self.h) / self.h
+    }
+}
+
+/// The dense output of a step: t ↦ (y, y', y''), and the state's components along it as
+/// polynomials (so that every watched quantity is one polynomial along the step, whose ends,
+/// extrema and crossings cost a few operations per trial point, not an interpolation).
 pub trait Dense<const N: usize> {
     fn jet(&self, t: f64) -> [SVector<f64, N>; 3];
+    /// Every component of the state along the step (made once per step).
+    fn components(&self) -> Components<N>;
 }
 
 fn measured(m: Measure, f: f64) -> f64 {
@@ -115,41 +211,34 @@ impl Record {
         }
     }
 
-    /// Takes in the step from `p0` to `p1` (both exact ends) with its dense output. `exact`
+    /// Takes in a stretch of a step: the quantity `f` along it and its value and slope at both
+    /// ends, `ends` (t, f, f'), as they count there (one-sided limits at an event). `exact`
     /// gives y' at an interior point from the equations, for a quantity that uses y' and may
-    /// set a new peak there; `jets` are the dense output's (y, y', y'') at both ends.
+    /// set a new peak there (`dense` gives the state there).
     #[allow(clippy::too_many_arguments)]
     pub fn step<const N: usize>(
         &mut self,
         w: &Linear<N>,
         m: Measure,
+        f: &Along,
+        ends: [(f64, f64, f64); 2],
         dense: &dyn Dense<N>,
-        p0: &Point<N>,
-        p1: &Point<N>,
-        jets: &[[SVector<f64, N>; 3]; 2],
         exact: &mut dyn FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
     ) {
-        let f0 = w.value(p0.y, p0.dy);
-        let f1 = w.value(p1.y, p1.dy);
-        let s0 = w.slope(p0.dy, &jets[0][2]);
-        let s1 = w.slope(p1.dy, &jets[1][2]);
+        let [(t0, f0, s0), (t1, f1, s1)] = ends;
         // An interior extremum where the slope changes sign (a maximum of f only, for Max).
         let turns = match m {
             Measure::Abs => (s0 > 0.0 && s1 < 0.0) || (s0 < 0.0 && s1 > 0.0),
             Measure::Max => s0 > 0.0 && s1 < 0.0,
         };
-        let mut pieces = [(p0.t, f0), (p1.t, f1), (p1.t, f1)];
-        if turns && p1.t > p0.t {
-            let slope = |t: f64| {
-                let j = dense.jet(t);
-                w.slope(&j[1], &j[2])
-            };
-            let tol = 1e-13 + 4.0 * f64::EPSILON * p1.t.abs();
-            let tm = find_root(slope, p0.t, p1.t, s0, s1, tol);
-            let j = dense.jet(tm);
-            let mut fm = w.value(&j[0], &j[1]);
+        let mut pieces = [(t0, f0), (t1, f1), (t1, f1)];
+        if turns && t1 > t0 {
+            let tol = 1e-13 + 4.0 * f64::EPSILON * t1.abs();
+            let tm = find_root(|t| f.slope(t), t0, t1, s0, s1, tol);
+            let mut fm = f.value(tm);
             if w.uses_rate() && measured(m, fm) > 0.99 * self.peak {
-                fm = w.value(&j[0], &exact(tm, &j[0]));
+                let y = dense.jet(tm)[0];
+                fm = w.value(&y, &exact(tm, &y));
             }
             pieces[1] = (tm, fm);
         }
@@ -166,10 +255,7 @@ impl Record {
             if fb.abs() >= band {
                 self.last_above = tb;
             } else if fa.abs() >= band {
-                let g = |t: f64| {
-                    let j = dense.jet(t);
-                    w.value(&j[0], &j[1]).abs() - band
-                };
+                let g = |t: f64| f.value(t).abs() - band;
                 let tol = 1e-12 + 4.0 * f64::EPSILON * tb.abs();
                 // The root on b's side has g < 0: the crossing is the last point at or above
                 // the band to within the tolerance.

@@ -3,6 +3,7 @@
 
 mod events;
 pub mod extrema;
+pub mod polynomial;
 mod tsit5;
 
 pub use events::{find_root, Direction, Outcome};

@@ -6,8 +6,11 @@
 
 use std::ops::{Add, Mul, Sub};
 
-use nalgebra::SVector;
+use nalgebra::{SMatrix, SVector};
 
+use super::extrema::Components;
+use super::polynomial::Poly;
+use super::polynomial::TERMS;
 use super::{OdeSystem, SolverError, Stats, Tolerances, MAX_REJECTIONS};
 
 /// One trial step: the new state, the stages k2..k7, and the error estimate.
@@ -542,8 +545,39 @@ impl<const N: usize> Tsit5<N> {
     }
 }
 
+/// The dense-output weights as polynomials in the step fraction (degree 4), expanded once.
+static WEIGHTS: std::sync::LazyLock<[Poly; 7]> =
+    std::sync::LazyLock::new(|| dense_weights(Poly::S));
+
 impl<const N: usize> super::extrema::Dense<N> for Tsit5<N> {
     fn jet(&self, t: f64) -> [SVector<f64, N>; 3] {
         self.interpolate_jet(t)
+    }
+
+    /// y_k(s) = d₀[k] + Σᵢ dᵢ[k] wᵢ(s), for every k at once.
+    fn components(&self) -> Components<N> {
+        let d = &self.dense;
+        let mut c = SMatrix::<f64, N, TERMS>::zeros();
+        c.set_column(0, &d[0]);
+        if self.h_prev == 0.0 {
+            return Components {
+                t0: self.t,
+                h: 1.0,
+                c,
+            };
+        }
+        for (i, weight) in WEIGHTS.iter().enumerate() {
+            for (j, w) in weight.0.iter().enumerate() {
+                if *w != 0.0 {
+                    let mut col = c.column_mut(j);
+                    col.axpy(*w, &d[i + 1], 1.0);
+                }
+            }
+        }
+        Components {
+            t0: self.t_prev,
+            h: self.h_prev,
+            c,
+        }
     }
 }
