@@ -14,9 +14,11 @@ sample order, with floats written by repr() so that they round-trip exactly.
 
 Design:
 * One FMU instance per worker, reused for every sample the worker gets, with
-  fmi2Reset between samples. A launch takes milliseconds, while loading the
-  shared library and instantiating cost about as much again; reset gives every
-  sample the same fresh state a new instance would, without that cost.
+  fmi2Reset before each sample. A launch takes about a millisecond; loading
+  the shared library and instantiating take as long again, and unzipping the
+  FMU far longer. fmi2Reset gives each sample the same fresh state as a new
+  instance, in microseconds, and also recovers an instance whose previous
+  sample failed.
 * The script ships the FMU itself. The workers may run on other machines
   (dask-jobqueue, Kubernetes) that do not have the file, so the client reads
   its bytes and registers them in a WorkerPlugin. The scheduler hands that
@@ -42,7 +44,6 @@ import io
 import json
 import math
 import shutil
-import sys
 import tempfile
 import threading
 import time
@@ -79,24 +80,28 @@ class FmuInstance(WorkerPlugin):
         self.callbacks.allocateMemory = fmpy.fmi2.defaultCallbacks.allocateMemory
         self.callbacks.freeMemory = fmpy.fmi2.defaultCallbacks.freeMemory
         fmpy.logging.addLoggerProxy(ctypes.byref(self.callbacks))
-        self.fmu = fmpy.fmi2.FMU2Slave(guid=md.guid, unzipDirectory=self.unzipdir,
-                             modelIdentifier=md.coSimulation.modelIdentifier,
-                             instanceName=f"shorad-{worker.name}")
+        self.fmu = fmpy.fmi2.FMU2Slave(
+            guid=md.guid, unzipDirectory=self.unzipdir, instanceName=f"shorad-{worker.name}",
+            modelIdentifier=md.coSimulation.modelIdentifier)
         self.fmu.instantiate(callbacks=self.callbacks)
 
     def teardown(self, worker):
-        with self.lock:
+        with self.lock:  # a task may still be running when a failed run unregisters
             self.fmu.freeInstance()
+            self.fmu = None
         shutil.rmtree(self.unzipdir, ignore_errors=True)
 
     def _log(self, component, instance_name, status, category, message):
         self.messages.append(f"[{LOG_LABELS[status]}] {message.decode('utf-8', 'replace')}")
 
     def run(self, sample, in_vrs, values, out_vrs, tolerance, stop):
-        """Run one launch and return its outputs. The instance is reset afterwards."""
+        """Reset the instance, run one launch and return its outputs."""
         with self.lock:
+            if self.fmu is None:
+                raise RuntimeError(f"sample {sample}: the run was cancelled")
             self.messages.clear()
             try:
+                self.fmu.reset()
                 self.fmu.setReal(in_vrs, values)
                 self.fmu.setupExperiment(tolerance=tolerance, startTime=0.0, stopTime=stop)
                 self.fmu.enterInitializationMode()
@@ -105,8 +110,6 @@ class FmuInstance(WorkerPlugin):
                 outputs = self.fmu.getReal(out_vrs)
             except fmpy.fmi1.FMICallException as e:
                 raise RuntimeError(f"sample {sample}: {e} {' '.join(self.messages)}") from None
-            finally:
-                self.fmu.reset()
         if not all(map(math.isfinite, outputs)):
             raise RuntimeError(f"sample {sample}: non-finite outputs {outputs} "
                                f"{' '.join(self.messages)}")
@@ -153,12 +156,14 @@ def run_study(client, fmu_bytes, rows, in_vrs, out_vrs, tolerance, stop):
     digest = hashlib.sha256(fmu_bytes).hexdigest()[:16]
     plugin_name = f"shorad-fmu-{digest}-{uuid.uuid4().hex[:8]}"
     client.register_plugin(FmuInstance(fmu_bytes), name=plugin_name)
+    futures = []
     try:
         chunks = chunked(rows, CHUNKS_PER_WORKER * len(client.nthreads()))
         futures = [client.submit(run_chunk, plugin_name, chunk, in_vrs, out_vrs,
                                  tolerance, stop, pure=False) for chunk in chunks]
         results = [pair for chunk in client.gather(futures) for pair in chunk]
     finally:
+        client.cancel(futures)  # after a failure, do not start the remaining chunks
         client.unregister_worker_plugin(plugin_name)
     return sorted(results)
 
@@ -166,13 +171,17 @@ def run_study(client, fmu_bytes, rows, in_vrs, out_vrs, tolerance, stop):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("study_dir", type=Path, help="directory with samples.csv and study.json")
-    parser.add_argument("--fmu", type=Path, help="FMI 2.0 FMU (default: study.json's \"fmu\")")
-    parser.add_argument("--scheduler", help="address of a running Dask scheduler, "
-                        "e.g. tcp://host:8786 (default: start a LocalCluster)")
-    parser.add_argument("--workers", type=int, help="LocalCluster workers (default 2); "
-                        "with --scheduler, wait until this many workers have joined")
-    parser.add_argument("--out", type=Path, help="result CSV (default: STUDY_DIR/dask.csv)")
-    parser.add_argument("--limit", type=int, help="run only the first N samples")
+    parser.add_argument("--fmu", type=Path, metavar="PATH",
+                        help="FMI 2.0 FMU (default: study.json's \"fmu\")")
+    parser.add_argument("--scheduler", metavar="ADDRESS",
+                        help="address of a running Dask scheduler, e.g. tcp://host:8786 "
+                        "(default: start a LocalCluster)")
+    parser.add_argument("--workers", type=int, metavar="N",
+                        help="LocalCluster workers (default 2); with --scheduler, "
+                        "wait until this many workers have joined")
+    parser.add_argument("--out", type=Path, metavar="FILE",
+                        help="result CSV (default: STUDY_DIR/dask.csv)")
+    parser.add_argument("--limit", type=int, metavar="N", help="run only the first N samples")
     args = parser.parse_args()
 
     study = json.loads((args.study_dir / "study.json").read_text())
@@ -206,4 +215,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    main()

@@ -270,6 +270,18 @@ pub fn real_outputs() -> impl Iterator<Item = (u32, &'static Variable)> {
         .map(|(i, v)| (i as u32, v))
 }
 
+/// The outputs whose final values sum up a launch: the event values (the discrete Real
+/// outputs: release, exit time, speed and disturbance) and the summary outputs
+/// [eq:summary-outputs] (peaks, their times, settling times), in table order.
+pub fn summary_outputs() -> impl Iterator<Item = (u32, &'static Variable)> {
+    real_outputs().filter(|(_, v)| {
+        v.variability == Variability::Discrete
+            || ["Max", "MaxTime", "Settle"]
+                .iter()
+                .any(|s| v.name.ends_with(s))
+    })
+}
+
 /// The value reference of the variable called `name`.
 pub fn value_reference(name: &str) -> Option<u32> {
     fmi::variable::position(&VARIABLES, name).map(|i| i as u32)

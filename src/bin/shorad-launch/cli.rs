@@ -61,4 +61,38 @@ pub enum Command {
         #[arg(long, value_name = "M_PER_S")]
         exit_speed: f64,
     },
+    /// A dispersion study: launches with parameters (and ground offsets) drawn from a study
+    /// spec, in parallel on all cores; writes samples.csv, skipped.csv, statistics.csv,
+    /// study.toml, study.json and dispersion.png to --out.
+    Dispersion {
+        #[arg(long, value_name = "NAME|FILE.ssv")]
+        preset: Option<String>,
+        #[arg(long = "set", value_name = "NAME=VALUE")]
+        set: Vec<String>,
+        /// The study spec (TOML; docs/dispersion.md). Without it, the default study: thrust,
+        /// masses, stiffness, damping and elevation by typical tolerances.
+        #[arg(long, value_name = "FILE.toml")]
+        spec: Option<PathBuf>,
+        /// How many launches to draw.
+        #[arg(long, default_value_t = 1000)]
+        samples: usize,
+        /// The seed of the draws: the same seed gives the same samples and results.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// The folder to write to (created if missing).
+        #[arg(long, value_name = "DIR", default_value = "target/dispersion")]
+        out: PathBuf,
+        /// Relative tolerance of the FMU's solver (the FMU's default).
+        #[arg(long, default_value_t = shorad_launch::fmu::DEFAULT_TOLERANCE)]
+        tolerance: f64,
+        /// End of each launch [s].
+        #[arg(long, default_value_t = 3.0, value_name = "SECONDS")]
+        stop: f64,
+        /// Threads to run on (default: all cores, or RAYON_NUM_THREADS).
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Prints nothing but errors.
+        #[arg(long)]
+        quiet: bool,
+    },
 }

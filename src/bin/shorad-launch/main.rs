@@ -10,6 +10,7 @@
 
 mod cli;
 mod crosscheck;
+mod dispersion;
 mod docs;
 mod launch;
 mod outputs;
@@ -122,6 +123,40 @@ fn run(cli: Cli) -> Result<(), Failure> {
             exit.time, exit.speed, p.missile_travel
         ));
         return Ok(());
+    }
+    if let Some(Command::Dispersion {
+        preset,
+        set,
+        spec,
+        samples,
+        seed,
+        out,
+        tolerance,
+        stop,
+        threads,
+        quiet,
+    }) = &cli.command
+    {
+        let study = dispersion::Study {
+            preset: preset.as_deref(),
+            set,
+            spec: spec.as_deref(),
+            samples: *samples,
+            seed: *seed,
+            out,
+            tolerance: *tolerance,
+            stop: *stop,
+            threads: *threads,
+            quiet: *quiet,
+        };
+        input(study.check())?;
+        let packaged = package::all(&|_| {})?;
+        let binary = package::unpack_binary(
+            &packaged.fmu2,
+            fmi::package::FMI2_PLATFORM,
+            &packaged.out.join("unpacked"),
+        )?;
+        return study.run(&packaged.fmu2, &binary);
     }
     input(check_options(&cli))?;
     let (values, params) = input(presets::resolve(cli.preset.as_deref(), &cli.set))?;
