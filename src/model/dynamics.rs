@@ -306,6 +306,13 @@ impl Model {
     /// square root of the largest eigenvalue of M⁻¹K, K = Σ k ∇λᵀ∇λ, on the coordinates that
     /// are free while the missile is held.
     pub fn fastest_mode(&self) -> f64 {
+        self.natural_frequencies()[3]
+    }
+
+    /// The natural angular frequencies of the loaded launcher at rest [rad/s], ascending: the
+    /// square roots of the eigenvalues of M⁻¹K as in [eq:fastest-mode]; the first is the zero
+    /// of the frozen x_r. NaN if M is not positive definite.
+    pub fn natural_frequencies(&self) -> [f64; 4] {
         let x = self.initial_state();
         let c = self.configuration(self.params.t_fire, &x, Phase::Held, &Inputs::default());
         let mut eq = self.equations_of(&c, &x);
@@ -318,11 +325,13 @@ impl Model {
         eq.mass.column_mut(X_R).fill(0.0);
         eq.mass[(X_R, X_R)] = 1.0;
         let Some(chol) = eq.mass.cholesky() else {
-            return f64::NAN;
+            return [f64::NAN; 4];
         };
         let l_inv = chol.l().try_inverse().unwrap_or_else(Matrix4::zeros);
         let a = l_inv * k * l_inv.transpose();
         let a = 0.5 * (a + a.transpose());
-        a.symmetric_eigenvalues().max().max(0.0).sqrt()
+        let mut w: [f64; 4] = a.symmetric_eigenvalues().map(|l| l.max(0.0).sqrt()).into();
+        w.sort_by(f64::total_cmp);
+        w
     }
 }

@@ -46,11 +46,8 @@ impl Trajectory {
         self.column(name).last().copied().unwrap_or(f64::NAN)
     }
 
-    /// The dominant frequency of x [eq:summary] from its samples every `every`-th row (the
-    /// output interval) over [from, end]: the maximum above 0.3 Hz of the magnitude of the
-    /// Hann-windowed discrete-time Fourier transform, first on the bins of the 16× zero-padded
-    /// transform up to `f_max`, then refined within one bin either side of the best (golden
-    /// section to 1e-7 Hz).
+    /// The dominant frequency of a column [eq:summary] from its samples every `every`-th row
+    /// (the output interval) over [from, end] (see [`dominant_frequency`]).
     pub fn dominant_frequency(&self, name: &str, every: usize, from: f64, f_max: f64) -> f64 {
         let (t, x): (Vec<f64>, Vec<f64>) = self
             .time
@@ -60,36 +57,58 @@ impl Trajectory {
             .filter(|(t, _)| **t >= from)
             .map(|(t, v)| (*t, *v))
             .unzip();
-        let n = x.len();
-        if n < 3 {
-            return 0.0;
-        }
-        let wx: Vec<f64> = x
-            .iter()
-            .enumerate()
-            .map(|(i, v)| v * (PI * i as f64 / (n - 1) as f64).sin().powi(2))
-            .collect();
-        let dt = (t[n - 1] - t[0]) / (n - 1) as f64;
-        let df = 1.0 / (16 * n) as f64 / dt;
-        // |X(f)|² on the uniform grid by a rotating phasor; the phase origin (t[0]) does not
-        // change the magnitude.
-        let power = |f: f64| {
+        dominant_frequency(&t, &x, f_max).0
+    }
+}
+
+/// The dominant frequency of samples x(t) [eq:summary] and the magnitude of the spectrum
+/// there: the maximum above 0.3 Hz of |X(f)| of the Hann-windowed discrete-time Fourier
+/// transform X(f) = Σ w_k x_k e^{-2πi f t_k}, first on the bins of the 16× zero-padded
+/// transform up to `f_max`, then refined within one bin either side of the best (golden
+/// section to 1e-7 Hz). (0, 0) for fewer than three samples.
+pub fn dominant_frequency(t: &[f64], x: &[f64], f_max: f64) -> (f64, f64) {
+    let n = x.len().min(t.len());
+    if n < 3 {
+        return (0.0, 0.0);
+    }
+    let wx: Vec<f64> = x[..n]
+        .iter()
+        .enumerate()
+        .map(|(i, v)| v * (PI * i as f64 / (n - 1) as f64).sin().powi(2))
+        .collect();
+    let dt = (t[n - 1] - t[0]) / (n - 1) as f64;
+    let uniform = t
+        .windows(2)
+        .all(|w| ((w[1] - w[0]) - dt).abs() <= 1e-6 * dt);
+    let df = 1.0 / (16 * n) as f64 / dt;
+    // |X(f)|²: on a uniform grid by a rotating phasor (the phase origin t[0] does not change
+    // the magnitude), on any other at each sample's own time.
+    let power = |f: f64| {
+        let (mut sr, mut si) = (0.0, 0.0);
+        if uniform {
             let (s, c) = (2.0 * PI * f * dt).sin_cos();
-            let (mut re, mut im, mut sr, mut si) = (1.0, 0.0, 0.0, 0.0);
+            let (mut re, mut im) = (1.0, 0.0);
             for v in &wx {
                 sr += v * re;
                 si -= v * im;
                 (re, im) = (re * c - im * s, re * s + im * c);
             }
-            sr * sr + si * si
-        };
-        let best = ((0.3 / df).ceil() as usize..=(f_max / df).floor() as usize)
-            .map(|k| k as f64 * df)
-            .map(|f| (power(f), f))
-            .fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a })
-            .1;
-        golden_max(power, (best - df).max(0.0), best + df, 1e-7)
-    }
+        } else {
+            for (v, tk) in wx.iter().zip(t) {
+                let (s, c) = (2.0 * PI * f * (tk - t[0])).sin_cos();
+                sr += v * c;
+                si -= v * s;
+            }
+        }
+        sr * sr + si * si
+    };
+    let best = ((0.3 / df).ceil() as usize..=(f_max / df).floor() as usize)
+        .map(|k| k as f64 * df)
+        .map(|f| (power(f), f))
+        .fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a })
+        .1;
+    let f = golden_max(power, (best - df).max(0.0), best + df, 1e-7);
+    (f, power(f).sqrt())
 }
 
 /// The maximiser of a unimodal `f` on [lo, hi] by golden-section search, to `tol`.

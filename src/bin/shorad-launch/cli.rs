@@ -95,4 +95,41 @@ pub enum Command {
         #[arg(long)]
         quiet: bool,
     },
+    /// Fits parameters so that the model's signal matches a measured trace (bounded
+    /// Levenberg-Marquardt least squares), with standard errors, 95 % intervals and
+    /// correlations; writes the fitted set as an .ssv preset and a figure.
+    Calibrate {
+        /// The trace: a CSV file with a `time` column [s] and a column named after --signal.
+        #[arg(long, value_name = "TRACE.csv")]
+        measured: PathBuf,
+        /// The FMU output the trace measured (e.g. stand.a, sensor.aAlong).
+        #[arg(long, value_name = "NAME")]
+        signal: String,
+        /// The parameters to fit, comma-separated (e.g. legs.k1,legs.k2,legs.c1,legs.c2).
+        #[arg(long, value_delimiter = ',', required = true, value_name = "NAME,...")]
+        fit: Vec<String>,
+        /// The start values and every other parameter.
+        #[arg(long, value_name = "NAME|FILE.ssv")]
+        preset: Option<String>,
+        #[arg(long = "set", value_name = "NAME=VALUE")]
+        set: Vec<String>,
+        /// Fit only the samples with T0 <= time <= T1.
+        #[arg(long, value_name = "T0:T1")]
+        window: Option<String>,
+        /// The fitted parameter set (.ssv).
+        #[arg(long, value_name = "FILE.ssv")]
+        out: PathBuf,
+        /// The figure (.png; default: --out with .png).
+        #[arg(long, value_name = "FILE.png")]
+        plot: Option<PathBuf>,
+        /// Relative tolerance of the FMU's solver in the fit.
+        #[arg(long, default_value_t = 1e-9)]
+        tolerance: f64,
+        /// Prints the result as JSON.
+        #[arg(long)]
+        json: bool,
+        /// Prints nothing but errors (and the JSON with --json).
+        #[arg(long)]
+        quiet: bool,
+    },
 }

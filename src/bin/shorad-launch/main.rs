@@ -8,6 +8,7 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 #![deny(clippy::undocumented_unsafe_blocks)]
 
+mod calibrate;
 mod cli;
 mod crosscheck;
 mod dispersion;
@@ -157,6 +158,42 @@ fn run(cli: Cli) -> Result<(), Failure> {
             &packaged.out.join("unpacked"),
         )?;
         return study.run(&packaged.fmu2, &binary);
+    }
+    if let Some(Command::Calibrate {
+        measured,
+        signal,
+        fit,
+        preset,
+        set,
+        window,
+        out,
+        plot,
+        tolerance,
+        json,
+        quiet,
+    }) = &cli.command
+    {
+        let calibration = calibrate::Calibration {
+            measured,
+            signal,
+            fit,
+            preset: preset.as_deref(),
+            set,
+            window: window.as_deref(),
+            out,
+            plot: plot.as_deref(),
+            tolerance: *tolerance,
+            json: *json,
+            quiet: *quiet,
+        };
+        input(calibration.check().map(|_| ()))?;
+        let packaged = package::all(&|_| {})?;
+        let binary = package::unpack_binary(
+            &packaged.fmu2,
+            fmi::package::FMI2_PLATFORM,
+            &packaged.out.join("unpacked"),
+        )?;
+        return calibration.run(&binary);
     }
     input(check_options(&cli))?;
     let (values, params) = input(presets::resolve(cli.preset.as_deref(), &cli.set))?;

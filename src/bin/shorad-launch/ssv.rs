@@ -141,3 +141,91 @@ pub fn check(v: Value) -> Result<Value, String> {
     }
     Ok(v)
 }
+
+/// An SSV document (SSP 1.0 `ssv:ParameterSet` called `name`) of `values`, each with its
+/// variable's unit, the units defined by their SI base-unit exponents; `comment` (one line per
+/// entry) goes into the leading XML comment.
+pub fn write(name: &str, comment: &[String], values: &[Value]) -> String {
+    use std::fmt::Write as _;
+    let esc = |s: &str| quick_xml::escape::escape(s).into_owned();
+    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!--\n");
+    for line in comment {
+        // "--" may not appear inside an XML comment.
+        let _ = writeln!(out, "  {}", line.replace("--", "- -"));
+    }
+    let _ = writeln!(
+        out,
+        "-->\n<ssv:ParameterSet xmlns:ssv=\"{NS_SSV}\" xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" version=\"1.0\" name=\"{}\">\n  <ssv:Parameters>",
+        esc(name)
+    );
+    let mut units: Vec<&str> = Vec::new();
+    for v in values {
+        let unit = value_reference(&v.name).map_or("", |vr| VARIABLES[vr as usize].unit);
+        let _ = writeln!(
+            out,
+            "    <ssv:Parameter name=\"{}\">\n      <ssv:Real value=\"{:?}\" unit=\"{}\"/>\n    </ssv:Parameter>",
+            esc(&v.name),
+            v.value,
+            esc(unit)
+        );
+        if !units.contains(&unit) {
+            units.push(unit);
+        }
+    }
+    units.sort_unstable();
+    out.push_str("  </ssv:Parameters>\n  <ssv:Units>\n");
+    for u in units {
+        let b = model_description::BaseUnit::parse(u).unwrap_or_default();
+        let exps = [
+            ("kg", b.kg),
+            ("m", b.m),
+            ("s", b.s),
+            ("A", b.a),
+            ("K", b.k),
+            ("mol", b.mol),
+            ("cd", b.cd),
+            ("rad", b.rad),
+        ];
+        let attrs: String = exps
+            .iter()
+            .filter(|(_, e)| *e != 0)
+            .map(|(s, e)| format!(" {s}=\"{e}\""))
+            .collect();
+        let _ = writeln!(
+            out,
+            "    <ssc:Unit name=\"{}\">\n      <ssc:BaseUnit{attrs}/>\n    </ssc:Unit>",
+            esc(u)
+        );
+    }
+    out.push_str("  </ssv:Units>\n</ssv:ParameterSet>\n");
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// What `write` writes, `parse` reads back: the same names and values.
+    #[test]
+    fn a_written_set_reads_back() {
+        let values: Vec<Value> = [
+            ("legs.k1", 3712.345678901234),
+            ("g", 9.81),
+            ("launch.recoil", 0.4),
+        ]
+        .iter()
+        .map(|(n, v)| Value {
+            name: n.to_string(),
+            value: *v,
+            unit: None,
+        })
+        .collect();
+        let text = write("fit", &["a -- comment".into()], &values);
+        let back = parse(&text, "test").unwrap();
+        assert_eq!(back.len(), 3);
+        for (a, b) in values.iter().zip(&back) {
+            assert_eq!((a.name.as_str(), a.value), (b.name.as_str(), b.value));
+        }
+        assert!(text.contains("<ssc:BaseUnit kg=\"1\" s=\"-2\"/>"), "{text}");
+    }
+}
