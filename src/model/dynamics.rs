@@ -5,7 +5,7 @@
 //! and inertia of the missile frozen at each instant [eq:frozen-mass]; tests/physics.rs checks
 //! the assembly against the expanded entries [eq:mass-matrix] and [eq:rhs].
 
-use nalgebra::{Matrix4, Vector2, Vector4};
+use nalgebra::{Matrix3, Matrix4, Vector2, Vector3, Vector4};
 
 use super::kinematics::{unit_row, Body, Jacobian, PointKin, Row, PHI_P, PHI_V, X_R, Y_P};
 use super::schedule::{Instant, MotorState};
@@ -61,15 +61,19 @@ impl Equations {
     /// Solves with coordinate `frozen` held (its acceleration is zero). None if M is not
     /// positive definite (which a valid parameter set never gives).
     pub fn solve(&self, frozen: Option<usize>) -> Option<Vector4<f64>> {
-        let mut m = self.mass;
-        let mut f = self.force;
-        if let Some(i) = frozen {
-            m.row_mut(i).fill(0.0);
-            m.column_mut(i).fill(0.0);
-            m[(i, i)] = 1.0;
-            f[i] = 0.0;
+        let Some(i) = frozen else {
+            return self.mass.cholesky().map(|c| c.solve(&self.force));
+        };
+        // The three free coordinates alone: a 3×3 system.
+        let free: [usize; 3] = std::array::from_fn(|k| if k < i { k } else { k + 1 });
+        let m = Matrix3::from_fn(|r, c| self.mass[(free[r], free[c])]);
+        let f = Vector3::from_fn(|r, _| self.force[free[r]]);
+        let x = m.cholesky()?.solve(&f);
+        let mut out = Vector4::zeros();
+        for (k, &j) in free.iter().enumerate() {
+            out[j] = x[k];
         }
-        m.cholesky().map(|c| c.solve(&f))
+        Some(out)
     }
 }
 

@@ -29,7 +29,8 @@ pub fn unit_row(i: usize) -> Row {
 
 /// Unit vector at angle `theta` from the x axis.
 pub fn direction(theta: f64) -> Vector2<f64> {
-    Vector2::new(theta.cos(), theta.sin())
+    let (sin, cos) = theta.sin_cos();
+    Vector2::new(cos, sin)
 }
 
 /// A point's position, its Jacobian with respect to q, and its bias acceleration J̇q̇

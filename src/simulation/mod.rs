@@ -157,16 +157,28 @@ impl Simulator {
         if !(t > from && from >= t0 && t <= t1.max(self.solver.t())) {
             return;
         }
-        // At an event that cut the step short, the equations' rate there (the left limit)
-        // counts; elsewhere the interpolant's (at the step's end, its last stage).
-        let end_rate = (t == self.solver.t() && t < t1).then(|| *self.solver.derivative());
+        // The ends: at the step's start and at the solver's point (its end, or an event that
+        // cut it short) the state and the equations' rate there; inside the step the
+        // interpolant's.
+        let (ts, ys, dys) = self.solver.step_start();
+        let start = if from == ts {
+            (*ys, dys)
+        } else {
+            let j = self.solver.interpolate_jet(from);
+            (j[0], j[1])
+        };
+        let end = if t == self.solver.t() {
+            (*self.solver.y(), *self.solver.derivative())
+        } else {
+            let j = self.solver.interpolate_jet(t);
+            (j[0], j[1])
+        };
         let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
         let mut exact = |t: f64, y: &State| seg.rhs(t, y);
         self.summary.stretch(
             &self.watched,
             &self.solver,
-            (from, t),
-            end_rate.as_ref(),
+            [(from, &start.0, &start.1), (t, &end.0, &end.1)],
             &mut exact,
         );
     }

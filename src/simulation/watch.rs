@@ -5,7 +5,7 @@
 
 use crate::model::kinematics::{PHI_P, PHI_V, Y_P};
 use crate::model::{Inputs, Model, State, STATES};
-use crate::solver::extrema::{Dense, Linear, Measure, Point, Record};
+use crate::solver::extrema::{Components, Dense, Linear, Measure, Point, Record};
 
 /// The watched quantities, in the order of the summary table.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -105,32 +105,22 @@ impl Summary {
         self.until = self.until.max(p.t);
     }
 
-    /// Takes in the stretch from `t0` to `t1` of a step whose dense output is `dense`.
-    /// `end_rate`, where the stretch ends at an event, is the state's rate there from the
-    /// equations (the left limit), which counts instead of the interpolant's; `exact`
-    /// evaluates the state's rate from the equations.
+    /// Takes in a stretch of a step whose dense output is `dense`, given (t, y, y') at both
+    /// ends, y' the one to count there (the equations' where known: at the step's ends and at
+    /// an event, the left limit); `exact` evaluates the state's rate from the equations.
     pub fn stretch(
         &mut self,
         f: &Functionals,
         dense: &dyn Dense<STATES>,
-        (t0, t1): (f64, f64),
-        end_rate: Option<&State>,
+        ends: [(f64, &State, &State); 2],
         exact: &mut dyn FnMut(f64, &State) -> State,
     ) {
-        let y = dense.components();
-        // What the equations' rate at the end changes of each quantity's value and slope.
-        let delta = end_rate.map(|r| r - y.rate(t1));
+        let mut y = Components::new(dense);
         for (k, w) in Watched::ALL.iter().enumerate() {
-            let along = f[k].along(&y);
-            let (mut f1, mut s1) = (along.value(t1), along.slope(t1));
-            if let Some(d) = &delta {
-                f1 += f[k].b().dot(d);
-                s1 += f[k].a().dot(d);
-            }
-            let ends = [(t0, along.value(t0), along.slope(t0)), (t1, f1, s1)];
-            self.records[k].step(&f[k], w.measure(), &along, ends, dense, exact);
+            let [a, b] = ends.map(|(t, x, dx)| (t, f[k].value(x, dx), f[k].slope(t, dx, &mut y)));
+            self.records[k].step(&f[k], w.measure(), [a, b], &mut y, dense, exact);
         }
-        self.until = t1;
+        self.until = ends[1].0;
     }
 
     /// Whether the records are possible ones: each valid up to `until`, which lies within

@@ -4,10 +4,10 @@
 //! where the quantity's derivative changes sign; the ends of each step count as they are given
 //! (so one-sided limits at an event count on both sides). Knows nothing of the model.
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::SVector;
 
 use super::find_root;
-use super::polynomial::{Poly, TERMS};
+use super::polynomial::Poly;
 
 /// A watched quantity f = c + a·y + b·y', with f' = a·y' + b·y''.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -15,10 +15,19 @@ pub struct Linear<const N: usize> {
     a: SVector<f64, N>,
     b: SVector<f64, N>,
     c: f64,
-    /// The components where a, and then b, is not zero (most quantities are one component).
+    /// The components where a, and then b, is not zero.
     nonzero: [(usize, usize); N],
     na: usize,
     nb: usize,
+    /// Most quantities are one component of the state or of its rate.
+    shape: Shape,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Shape {
+    State(usize),
+    Rate(usize),
+    General,
 }
 
 impl<const N: usize> Linear<N> {
@@ -35,6 +44,12 @@ impl<const N: usize> Linear<N> {
                 nb += 1;
             }
         }
+        let (ka, kb) = (nonzero[0].0, nonzero[0].1);
+        let shape = match (na, nb) {
+            (1, 0) if a[ka] == 1.0 && c == 0.0 => Shape::State(ka),
+            (0, 1) if b[kb] == 1.0 && c == 0.0 => Shape::Rate(kb),
+            _ => Shape::General,
+        };
         Self {
             a,
             b,
@@ -42,6 +57,7 @@ impl<const N: usize> Linear<N> {
             nonzero,
             na,
             nb,
+            shape,
         }
     }
     /// The value of component `i` of the state.
@@ -62,11 +78,17 @@ impl<const N: usize> Linear<N> {
     pub fn b(&self) -> &SVector<f64, N> {
         &self.b
     }
+    #[inline]
     pub fn value(&self, y: &SVector<f64, N>, dy: &SVector<f64, N>) -> f64 {
-        self.c + self.dot(y, dy)
+        match self.shape {
+            Shape::State(k) => y[k],
+            Shape::Rate(k) => dy[k],
+            Shape::General => self.c + self.dot(y, dy),
+        }
     }
     /// a·u + b·v over the nonzero components.
-    fn dot(&self, u: &SVector<f64, N>, v: &SVector<f64, N>) -> f64 {
+    #[inline]
+    pub fn dot(&self, u: &SVector<f64, N>, v: &SVector<f64, N>) -> f64 {
         let a = self.nonzero[..self.na]
             .iter()
             .map(|&(k, _)| self.a[k] * u[k]);
@@ -80,20 +102,50 @@ impl<const N: usize> Linear<N> {
     }
 
     /// The quantity along a step, from the state's components along it (only those it uses).
-    pub fn along(&self, y: &Components<N>) -> Along {
+    pub fn along(&self, y: &mut Components<'_, N>) -> Along {
+        match self.shape {
+            Shape::State(k) => return *y.get(k),
+            Shape::Rate(k) => {
+                let c = y.get(k);
+                let mut p = Poly::default();
+                p.add_scaled(1.0 / c.h, &c.poly.derivative());
+                return Along { poly: p, ..*c };
+            }
+            Shape::General => {}
+        }
         let mut p = Poly::default();
         p.0[0] = self.c;
+        let (mut t0, mut h) = (0.0, 1.0);
         for &(k, _) in &self.nonzero[..self.na] {
-            p.add_scaled(self.a[k], &y.component(k));
+            let c = y.get(k);
+            p.add_scaled(self.a[k], &c.poly);
+            (t0, h) = (c.t0, c.h);
         }
         for &(_, k) in &self.nonzero[..self.nb] {
-            p.add_scaled(self.b[k] / y.h, &y.component(k).derivative());
+            let c = y.get(k);
+            p.add_scaled(self.b[k] / c.h, &c.poly.derivative());
+            (t0, h) = (c.t0, c.h);
         }
-        Along {
-            t0: y.t0,
-            h: y.h,
-            poly: p,
+        Along { t0, h, poly: p }
+    }
+
+    /// f' at a point of the step where the state's rate is `dy`: a·y' + b·y'', y'' from the
+    /// components along the step.
+    pub fn slope(&self, t: f64, dy: &SVector<f64, N>, y: &mut Components<'_, N>) -> f64 {
+        match self.shape {
+            Shape::State(k) => return dy[k],
+            Shape::Rate(k) => return y.get(k).curvature(t),
+            Shape::General => {}
         }
+        let a: f64 = self.nonzero[..self.na]
+            .iter()
+            .map(|&(k, _)| self.a[k] * dy[k])
+            .sum();
+        let b: f64 = self.nonzero[..self.nb]
+            .iter()
+            .map(|&(_, k)| self.b[k] * y.get(k).curvature(t))
+            .sum();
+        a + b
     }
 }
 
@@ -123,26 +175,6 @@ pub struct Point<'a, const N: usize> {
     pub dy: &'a SVector<f64, N>,
 }
 
-/// The state along one step's dense output, component by component:
-/// y_k(t) = Σ_j c[(k, j)] ((t − t0) / h)^j.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Components<const N: usize> {
-    pub t0: f64,
-    pub h: f64,
-    pub c: SMatrix<f64, N, TERMS>,
-}
-
-impl<const N: usize> Components<N> {
-    pub fn component(&self, k: usize) -> Poly {
-        Poly(std::array::from_fn(|j| self.c[(k, j)]))
-    }
-    /// y'(t) along the step.
-    pub fn rate(&self, t: f64) -> SVector<f64, N> {
-        let s = (t - self.t0) / self.h;
-        SVector::from_fn(|k, _| self.component(k).slope(s) / self.h)
-    }
-}
-
 /// A watched quantity along one step's dense output: f(t) = p((t − t0) / h).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Along {
@@ -164,15 +196,38 @@ impl Along {
     pub fn slope(&self, t: f64) -> f64 {
         self.poly.slope((t - self.t0) / self.h) / self.h
     }
+    /// f''(t).
+    pub fn curvature(&self, t: f64) -> f64 {
+        self.poly.derivative().slope((t - self.t0) / self.h) / (self.h * self.h)
+    }
 }
 
 /// The dense output of a step: t ↦ (y, y', y''), and the state's components along it as
-/// polynomials (so that every watched quantity is one polynomial along the step, whose ends,
-/// extrema and crossings cost a few operations per trial point, not an interpolation).
+/// polynomials (so that a watched quantity is one polynomial along the step, whose extrema and
+/// crossings cost a few operations per trial point, not an interpolation).
 pub trait Dense<const N: usize> {
     fn jet(&self, t: f64) -> [SVector<f64, N>; 3];
-    /// Every component of the state along the step (made once per step).
-    fn components(&self) -> Components<N>;
+    /// Component k of the state along the step.
+    fn component(&self, k: usize) -> Along;
+}
+
+/// The components of the state along one step, each made the first time it is needed.
+pub struct Components<'a, const N: usize> {
+    dense: &'a dyn Dense<N>,
+    made: [Option<Along>; N],
+}
+
+impl<'a, const N: usize> Components<'a, N> {
+    pub fn new(dense: &'a dyn Dense<N>) -> Self {
+        Self {
+            dense,
+            made: [None; N],
+        }
+    }
+    pub fn get(&mut self, k: usize) -> &Along {
+        let dense = self.dense;
+        self.made[k].get_or_insert_with(|| dense.component(k))
+    }
 }
 
 fn measured(m: Measure, f: f64) -> f64 {
@@ -211,21 +266,23 @@ impl Record {
         }
     }
 
-    /// Takes in a stretch of a step: the quantity `f` along it and its value and slope at both
-    /// ends, `ends` (t, f, f'), as they count there (one-sided limits at an event). `exact`
-    /// gives y' at an interior point from the equations, for a quantity that uses y' and may
-    /// set a new peak there (`dense` gives the state there).
+    /// Takes in a stretch of a step: the quantity's value and slope at both ends, `ends`
+    /// (t, f, f'), as they count there (one-sided limits at an event); `y` the state's
+    /// components along the step, from which the quantity along it is made if an extremum or
+    /// a crossing is to be located. `exact` gives y' at an interior point from the equations,
+    /// for a quantity that uses y' and may set a new peak there (`dense` gives the state there).
     #[allow(clippy::too_many_arguments)]
     pub fn step<const N: usize>(
         &mut self,
         w: &Linear<N>,
         m: Measure,
-        f: &Along,
         ends: [(f64, f64, f64); 2],
+        y: &mut Components<'_, N>,
         dense: &dyn Dense<N>,
         exact: &mut dyn FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
     ) {
         let [(t0, f0, s0), (t1, f1, s1)] = ends;
+        let mut along = None;
         // An interior extremum where the slope changes sign (a maximum of f only, for Max).
         let turns = match m {
             Measure::Abs => (s0 > 0.0 && s1 < 0.0) || (s0 < 0.0 && s1 > 0.0),
@@ -234,6 +291,7 @@ impl Record {
         let mut pieces = [(t0, f0), (t1, f1), (t1, f1)];
         if turns && t1 > t0 {
             let tol = 1e-13 + 4.0 * f64::EPSILON * t1.abs();
+            let f = *along.get_or_insert_with(|| w.along(y));
             let tm = find_root(|t| f.slope(t), t0, t1, s0, s1, tol);
             let mut fm = f.value(tm);
             if w.uses_rate() && measured(m, fm) > 0.99 * self.peak {
@@ -255,6 +313,7 @@ impl Record {
             if fb.abs() >= band {
                 self.last_above = tb;
             } else if fa.abs() >= band {
+                let f = *along.get_or_insert_with(|| w.along(y));
                 let g = |t: f64| f.value(t).abs() - band;
                 let tol = 1e-12 + 4.0 * f64::EPSILON * tb.abs();
                 // The root on b's side has g < 0: the crossing is the last point at or above

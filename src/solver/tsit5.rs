@@ -6,11 +6,10 @@
 
 use std::ops::{Add, Mul, Sub};
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::SVector;
 
-use super::extrema::Components;
+use super::extrema::Along;
 use super::polynomial::Poly;
-use super::polynomial::TERMS;
 use super::{OdeSystem, SolverError, Stats, Tolerances, MAX_REJECTIONS};
 
 /// One trial step: the new state, the stages k2..k7, and the error estimate.
@@ -388,7 +387,8 @@ impl<const N: usize> Tsit5<N> {
                 continue;
             }
             if err <= 1.0 {
-                let fac = err.powf(EXPO) / self.err_old.powf(BETA) / SAFETY;
+                // err^EXPO / err_old^BETA, as one exponential (err = 0 gives 0, as powf).
+                let fac = (EXPO * err.ln() - BETA * self.err_old.ln()).exp() / SAFETY;
                 let fac = fac.clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
                 let h_next = h / fac;
                 self.err_old = err.max(1e-4);
@@ -398,7 +398,7 @@ impl<const N: usize> Tsit5<N> {
                 self.stats.accepted += 1;
                 return Ok(());
             }
-            let fac = (err.powf(EXPO) / SAFETY).min(1.0 / FAC_MIN);
+            let fac = ((EXPO * err.ln()).exp() / SAFETY).min(1.0 / FAC_MIN);
             self.h = h / fac;
             self.stats.rejected += 1;
         }
@@ -530,6 +530,14 @@ impl<const N: usize> Tsit5<N> {
         out
     }
 
+    /// The start of the last step: (t, y, y'), y' the equations' (its first stage).
+    pub fn step_start(&self) -> (f64, &SVector<f64, N>, SVector<f64, N>) {
+        if self.h_used == 0.0 {
+            return (self.t_prev, &self.dense[0], self.f);
+        }
+        (self.t_prev, &self.dense[0], self.dense[1] / self.h_used)
+    }
+
     /// y' at the integrator's current point (the next step's first stage).
     pub fn derivative(&self) -> &SVector<f64, N> {
         &self.f
@@ -554,30 +562,21 @@ impl<const N: usize> super::extrema::Dense<N> for Tsit5<N> {
         self.interpolate_jet(t)
     }
 
-    /// y_k(s) = d₀[k] + Σᵢ dᵢ[k] wᵢ(s), for every k at once.
-    fn components(&self) -> Components<N> {
+    /// y_k(s) = d₀[k] + Σᵢ dᵢ[k] wᵢ(s).
+    fn component(&self, k: usize) -> Along {
         let d = &self.dense;
-        let mut c = SMatrix::<f64, N, TERMS>::zeros();
-        c.set_column(0, &d[0]);
         if self.h_prev == 0.0 {
-            return Components {
-                t0: self.t,
-                h: 1.0,
-                c,
-            };
+            return Along::constant(self.t, d[0][k]);
         }
+        let mut p = Poly::default();
+        p.0[0] = d[0][k];
         for (i, weight) in WEIGHTS.iter().enumerate() {
-            for (j, w) in weight.0.iter().enumerate() {
-                if *w != 0.0 {
-                    let mut col = c.column_mut(j);
-                    col.axpy(*w, &d[i + 1], 1.0);
-                }
-            }
+            p.add_scaled(d[i + 1][k], weight);
         }
-        Components {
+        Along {
             t0: self.t_prev,
             h: self.h_prev,
-            c,
+            poly: p,
         }
     }
 }
