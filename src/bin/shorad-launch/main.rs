@@ -9,6 +9,7 @@
 #![deny(clippy::undocumented_unsafe_blocks)]
 
 mod calibrate;
+mod checks;
 mod cli;
 mod crosscheck;
 mod dispersion;
@@ -21,7 +22,7 @@ mod presets;
 mod ssv;
 mod staging;
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::Parser;
@@ -54,12 +55,7 @@ fn input<T>(r: Result<T, String>) -> Result<T, Failure> {
 
 /// The checks of the run's options that need no parameters.
 fn check_options(cli: &Cli) -> Result<(), String> {
-    if !(cli.stop.is_finite() && cli.stop > 0.0 && cli.stop <= 1e4) {
-        return Err(format!(
-            "--stop {}: the run's end must be in (0, 10000] s",
-            cli.stop
-        ));
-    }
+    checks::stop(cli.stop)?;
     if !(cli.step.is_finite() && cli.step > 0.0 && cli.step <= cli.stop) {
         return Err(format!(
             "--step {}: the step must be in (0, --stop]",
@@ -72,9 +68,7 @@ fn check_options(cli: &Cli) -> Result<(), String> {
             cli.stop / cli.step
         ));
     }
-    if !(cli.tolerance > 0.0 && cli.tolerance < 1.0) {
-        return Err(format!("--tolerance {}: must be in (0, 1)", cli.tolerance));
-    }
+    checks::tolerance(cli.tolerance)?;
     if let Some(p) = &cli.plot {
         let ext = p.extension().and_then(|e| e.to_str()).unwrap_or("");
         if ext != "svg" && ext != "png" {
@@ -85,17 +79,7 @@ fn check_options(cli: &Cli) -> Result<(), String> {
         }
     }
     for f in cli.csv.iter().chain(&cli.plot) {
-        let dir = f
-            .parent()
-            .filter(|d| !d.as_os_str().is_empty())
-            .unwrap_or(Path::new("."));
-        if !dir.is_dir() {
-            return Err(format!(
-                "{}: the folder {} does not exist",
-                f.display(),
-                dir.display()
-            ));
-        }
+        checks::folder_of(f)?;
     }
     Ok(())
 }
@@ -151,13 +135,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
             quiet: *quiet,
         };
         input(study.check())?;
-        let packaged = package::all(&|_| {})?;
-        let binary = package::unpack_binary(
-            &packaged.fmu2,
-            fmi::package::FMI2_PLATFORM,
-            &packaged.out.join("unpacked"),
-        )?;
-        return study.run(&packaged.fmu2, &binary);
+        let (fmu2, binary) = package::fmi2_binary()?;
+        return study.run(&fmu2, &binary);
     }
     if let Some(Command::Calibrate {
         measured,
@@ -187,12 +166,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             quiet: *quiet,
         };
         input(calibration.check().map(|_| ()))?;
-        let packaged = package::all(&|_| {})?;
-        let binary = package::unpack_binary(
-            &packaged.fmu2,
-            fmi::package::FMI2_PLATFORM,
-            &packaged.out.join("unpacked"),
-        )?;
+        let (_, binary) = package::fmi2_binary()?;
         return calibration.run(&binary);
     }
     input(check_options(&cli))?;

@@ -41,6 +41,18 @@ pub fn all(say: &dyn Fn(String)) -> Result<Packaged, Box<dyn std::error::Error>>
     Ok(Packaged { out, fmu2, fmu3 })
 }
 
+/// Packages both FMUs (quietly) and unpacks the FMI 2.0 one's binary: the FMU and the binary
+/// the analysis commands run.
+pub fn fmi2_binary() -> Result<(PathBuf, PathBuf), Box<dyn std::error::Error>> {
+    let packaged = all(&|_| {})?;
+    let binary = unpack_binary(
+        &packaged.fmu2,
+        fmi::package::FMI2_PLATFORM,
+        &packaged.out.join("unpacked"),
+    )?;
+    Ok((packaged.fmu2, binary))
+}
+
 /// Extracts the binary from the FMU, so that the run uses what was packaged.
 pub fn unpack_binary(fmu: &Path, platform: &str, dir: &Path) -> Result<PathBuf, String> {
     let fail = |e: &dyn std::fmt::Display| format!("cannot unpack {}: {e}", fmu.display());

@@ -5,6 +5,7 @@
 use std::f64::consts::PI;
 use std::path::Path;
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 pub const SIZE: (u32, u32) = (1600, 1500);
@@ -58,6 +59,19 @@ fn range(vs: &[&[f64]]) -> (f64, f64) {
         .fold(f64::NEG_INFINITY, f64::max);
     let pad = ((hi - lo) * 0.05).max(1e-12);
     (lo - pad, hi + pad)
+}
+
+type Chart<'a> = ChartContext<'a, BitMapBackend<'a>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// The legend of a panel's series.
+fn legend(chart: &mut Chart<'_>) -> Result<(), String> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK.mix(0.3))
+        .label_font(("sans-serif", 14))
+        .draw()
+        .map_err(|e| format!("drawing the figure failed: {e}"))
 }
 
 pub fn write(path: &Path, title: &str, c: &Curves<'_>) -> Result<(), String> {
@@ -114,13 +128,7 @@ pub fn write(path: &Path, title: &str, c: &Curves<'_>) -> Result<(), String> {
                 PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
             });
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK.mix(0.3))
-        .label_font(("sans-serif", 14))
-        .draw()
-        .map_err(err)?;
+    legend(&mut chart)?;
 
     let (lo, hi) = range(&[&residual]);
     let mut chart = ChartBuilder::on(&areas[1])
@@ -174,12 +182,6 @@ pub fn write(path: &Path, title: &str, c: &Curves<'_>) -> Result<(), String> {
                 PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
             });
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK.mix(0.3))
-        .label_font(("sans-serif", 14))
-        .draw()
-        .map_err(err)?;
+    legend(&mut chart)?;
     root.present().map_err(err)
 }

@@ -65,21 +65,9 @@ impl Calibration<'_> {
             ));
         }
         for f in [self.out, figure.as_path()] {
-            let dir = f
-                .parent()
-                .filter(|d| !d.as_os_str().is_empty())
-                .unwrap_or(Path::new("."));
-            if !dir.is_dir() {
-                return Err(format!(
-                    "{}: the folder {} does not exist",
-                    f.display(),
-                    dir.display()
-                ));
-            }
+            crate::checks::folder_of(f)?;
         }
-        if !(self.tolerance > 0.0 && self.tolerance < 1.0) {
-            return Err(format!("--tolerance {}: must be in (0, 1)", self.tolerance));
-        }
+        crate::checks::tolerance(self.tolerance)?;
         let mut fitted = Vec::new();
         for name in self.fit {
             let vr = value_reference(name)

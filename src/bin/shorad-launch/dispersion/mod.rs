@@ -46,15 +46,8 @@ impl Study<'_> {
                 self.samples
             ));
         }
-        if !(self.stop.is_finite() && self.stop > 0.0 && self.stop <= 1e4) {
-            return Err(format!(
-                "--stop {}: the run's end must be in (0, 10000] s",
-                self.stop
-            ));
-        }
-        if !(self.tolerance > 0.0 && self.tolerance < 1.0) {
-            return Err(format!("--tolerance {}: must be in (0, 1)", self.tolerance));
-        }
+        crate::checks::stop(self.stop)?;
+        crate::checks::tolerance(self.tolerance)?;
         if self.threads == Some(0) {
             return Err("--threads 0: at least one".into());
         }
@@ -101,16 +94,19 @@ impl Study<'_> {
         let position = |vr: u32| columns.iter().position(|&c| c == vr).expect("a column");
 
         // Draw every sample (cheap, in order); those that break a range or relation are skipped.
-        let mut samples = Vec::with_capacity(self.samples);
+        let (mut indices, mut values) = (Vec::new(), Vec::new());
         let mut skipped: Vec<(usize, String)> = Vec::new();
         for i in 0..self.samples {
             let drawn = input(spec::draw(&draws, self.seed, i as u64))?;
-            let mut values = base.clone();
+            let mut row = base.clone();
             for (d, v) in draws.iter().zip(drawn) {
-                values[position(d.vr)] = v;
+                row[position(d.vr)] = v;
             }
-            match admissible(&columns, &values) {
-                Ok(()) => samples.push((i, values)),
+            match admissible(&columns, &row) {
+                Ok(()) => {
+                    indices.push(i);
+                    values.push(row);
+                }
                 Err(why) => skipped.push((i, why)),
             }
         }
@@ -127,14 +123,13 @@ impl Study<'_> {
         let progress = if self.quiet {
             indicatif::ProgressBar::hidden()
         } else {
-            indicatif::ProgressBar::new(samples.len() as u64).with_style(
+            indicatif::ProgressBar::new(values.len() as u64).with_style(
                 indicatif::ProgressStyle::with_template(
                     "{bar:40} {pos}/{len} launches, {per_sec}, {eta} left",
                 )
                 .expect("a valid template"),
             )
         };
-        let values: Vec<Vec<f64>> = samples.iter().map(|s| s.1.clone()).collect();
         let start = std::time::Instant::now();
         let results = match self.threads {
             Some(n) => rayon::ThreadPoolBuilder::new()
@@ -148,7 +143,7 @@ impl Study<'_> {
         let threads = self.threads.unwrap_or_else(rayon::current_num_threads);
 
         let mut rows: Vec<(usize, &[f64], Vec<f64>)> = Vec::new();
-        for ((i, v), r) in samples.iter().zip(results) {
+        for ((i, v), r) in indices.iter().zip(&values).zip(results) {
             match r {
                 Ok(out) => rows.push((*i, v, out)),
                 Err(e) => skipped.push((*i, format!("the launch failed: {e}"))),
