@@ -183,17 +183,18 @@ fn main() {
             return;
         }
     };
-    println!("\n2. The packaged FMU through its C API (dlopen), {RUNS} runs of 3000 steps of {H} s each; wall [ms]: medians of untimed runs of fmi2DoStep alone, then each followed by fmi2GetReal of the 8 states or of all 22 Real outputs; latencies [us]: every call of further runs:");
+    let n = shorad_launch::fmu::variables::real_outputs().count();
+    println!("\n2. The packaged FMU through its C API (dlopen), {RUNS} runs of 3000 steps of {H} s each; wall [ms]: medians of untimed runs of fmi2DoStep alone, then each followed by fmi2GetReal of the 8 states or of all {n} Real outputs; latencies [us]: every call of further runs:");
     println!(
         "{:<7} {:>10} {:>11} {:>14} {:>15} {:>11} {:>26} {:>24}",
         "rtol",
         "wall [ms]",
         "x realtime",
         "+ 8 states",
-        "+ 22 outputs",
+        format!("+ {n} outputs"),
         "x realtime",
         "fmi2DoStep p50/p99/max us",
-        "GetReal(22) p50/p99/max"
+        format!("GetReal({n}) p50/p99/max")
     );
     let mut json = String::from("{");
     for rtol in [1e-6, 1e-9] {

@@ -363,18 +363,21 @@ impl Simulator {
                 sight_w,
             });
         }
-        // The summary: possible records, which in a stepping launch (not one whose state was
-        // set from outside) reach the time now. (Whether a peak is at least the value now is
+        // The summary: possible records. (Whether a peak is at least the value now is
         // not checked: inside a step the records take the dense output's rates, which differ
         // from the equations' within the solver's error.)
         if !c.summary.is_valid(TIME_BOUND) {
             return Err("summary records are not finite, negative, or later than their end".into());
         }
-        if matches!(c.solver, SolverRecord::Step(_)) && c.summary.until != t {
-            return Err(format!(
-                "summary records end at {}, not at the time {t}",
-                c.summary.until
-            ));
+        // They are taken in a whole solver step at a time: in a stepping launch they reach
+        // from the last step's start to the time now (the rest is read off that step).
+        if let SolverRecord::Step(r) = &c.solver {
+            if !(c.summary.until >= r.t_prev && c.summary.until <= t) {
+                return Err(format!(
+                    "summary records end at {}, outside the last step [{}, {t}]",
+                    c.summary.until, r.t_prev
+                ));
+            }
         }
         sim.summary = c.summary;
         // The equations must be finite where a stepping launch stands. (A state set from

@@ -94,8 +94,9 @@ pub struct Simulator {
     /// where events are handled (`settle`), so that up to a breakpoint, and at it until its
     /// event is handled, the thrust and the mass flow are the left limits.
     piece: Piece,
-    /// The summary outputs so far [eq:summary-outputs], and the watched quantities under the
-    /// present inputs.
+    /// The summary outputs [eq:summary-outputs] taken in so far (up to `summary.until`, a
+    /// whole solver step at a time; `summary()` brings them up to now), and the watched
+    /// quantities under the present inputs.
     summary: Summary,
     watched: Functionals,
 }
@@ -145,14 +146,25 @@ impl Simulator {
         })
     }
 
-    /// The summary outputs so far.
-    pub fn summary(&self) -> &Summary {
-        &self.summary
+    /// The summary outputs as of the current time: the records taken in so far, brought up
+    /// to now on the last step's dense output (a copy: the records themselves advance a whole
+    /// solver step at a time, so that stepping without reading costs one stretch per step).
+    pub fn summary(&self) -> Summary {
+        let mut summary = self.summary;
+        self.watch(&mut summary, self.t);
+        summary
     }
 
-    /// Brings the summary up to `t`, inside the solver's last step, from its dense output.
+    /// Brings the records up to the end of the solver's point (before it steps on).
     fn watch_to(&mut self, t: f64) {
-        let from = self.summary.until;
+        let mut summary = self.summary;
+        self.watch(&mut summary, t);
+        self.summary = summary;
+    }
+
+    /// Brings `summary` up to `t`, inside the solver's last step, from its dense output.
+    fn watch(&self, summary: &mut Summary, t: f64) {
+        let from = summary.until;
         let (t0, t1) = self.solver.last_step();
         if !(t > from && from >= t0 && t <= t1.max(self.solver.t())) {
             return;
@@ -175,7 +187,7 @@ impl Simulator {
         };
         let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
         let mut exact = |t: f64, y: &State| seg.rhs(t, y);
-        self.summary.stretch(
+        summary.stretch(
             &self.watched,
             &self.solver,
             [(from, &start.0, &start.1), (t, &end.0, &end.1)],
@@ -253,7 +265,7 @@ impl Simulator {
             .model
             .outputs(self.now(), x, self.phase, inputs, self.exit.as_ref());
         o.release_time = self.release_time.unwrap_or(0.0);
-        o.summary = self.summary.values();
+        o.summary = self.summary().values();
         o
     }
 
@@ -368,7 +380,6 @@ impl Simulator {
                 if te > t_out {
                     self.t = t_out;
                     self.x = self.solver.interpolate(t_out);
-                    self.watch_to(t_out);
                     return Ok(reached);
                 }
                 self.t = te;
@@ -413,7 +424,6 @@ impl Simulator {
                     self.solver.interpolate(t_out)
                 };
                 self.t = t_out;
-                self.watch_to(t_out);
                 return Ok(reached);
             }
             // The rest of the last step lies before t_out: take it in before the next step.
@@ -432,7 +442,6 @@ impl Simulator {
                 }
             }
             self.g = g;
-            self.watch_to(self.solver.t().min(t_out));
             if reached == Advance::Reached {
                 let now = self.solver.t().min(t_out);
                 if let Some(at) = on_step(now) {
