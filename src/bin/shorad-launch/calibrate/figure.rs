@@ -61,10 +61,36 @@ fn range(vs: &[&[f64]]) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
-type Chart<'a> = ChartContext<'a, BitMapBackend<'a>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+type Chart<'a, 'b> =
+    ChartContext<'a, BitMapBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// One panel: its caption, ranges and axis labels.
+fn panel<'a, 'b: 'a>(
+    area: &'a DrawingArea<BitMapBackend<'b>, plotters::coord::Shift>,
+    caption: &str,
+    (x, y): (std::ops::Range<f64>, std::ops::Range<f64>),
+    (x_desc, y_desc): (&str, &str),
+) -> Result<Chart<'a, 'b>, String> {
+    let err = |e: DrawingAreaErrorKind<_>| format!("drawing the figure failed: {e}");
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(80)
+        .build_cartesian_2d(x, y)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .label_style(("sans-serif", 14))
+        .draw()
+        .map_err(err)?;
+    Ok(chart)
+}
 
 /// The legend of a panel's series.
-fn legend(chart: &mut Chart<'_>) -> Result<(), String> {
+fn legend<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>) -> Result<(), String> {
     chart
         .configure_series_labels()
         .background_style(WHITE.mix(0.8))
@@ -98,23 +124,12 @@ pub fn write(path: &Path, title: &str, c: &Curves<'_>) -> Result<(), String> {
         .collect();
 
     let (lo, hi) = range(&[c.measured, c.start, c.fitted]);
-    let mut chart = ChartBuilder::on(&areas[0])
-        .caption(
-            format!("{}: measured and model", c.signal),
-            ("sans-serif", 20),
-        )
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(80)
-        .build_cartesian_2d(t0..t1, lo..hi)
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("time [s]")
-        .y_desc(c.signal)
-        .label_style(("sans-serif", 14))
-        .draw()
-        .map_err(err)?;
+    let mut chart = panel(
+        &areas[0],
+        &format!("{}: measured and model", c.signal),
+        (t0..t1, lo..hi),
+        ("time [s]", c.signal),
+    )?;
     for (v, label, colour, width) in [
         (c.measured, "measured", GREY, 1),
         (c.start, "model, start values", ORANGE, 1),
@@ -131,20 +146,12 @@ pub fn write(path: &Path, title: &str, c: &Curves<'_>) -> Result<(), String> {
     legend(&mut chart)?;
 
     let (lo, hi) = range(&[&residual]);
-    let mut chart = ChartBuilder::on(&areas[1])
-        .caption("residual: fitted model - measured", ("sans-serif", 20))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(80)
-        .build_cartesian_2d(t0..t1, lo..hi)
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("time [s]")
-        .y_desc("residual")
-        .label_style(("sans-serif", 14))
-        .draw()
-        .map_err(err)?;
+    let mut chart = panel(
+        &areas[1],
+        "residual: fitted model - measured",
+        (t0..t1, lo..hi),
+        ("time [s]", "residual"),
+    )?;
     chart
         .draw_series(LineSeries::new(pts(&residual), BLUE.stroke_width(1)))
         .map_err(err)?;
@@ -159,20 +166,12 @@ pub fn write(path: &Path, title: &str, c: &Curves<'_>) -> Result<(), String> {
         .flat_map(|s| s.0.iter().map(|p| p.1))
         .fold(0.0, f64::max)
         * 1.05;
-    let mut chart = ChartBuilder::on(&areas[2])
-        .caption("amplitude spectra (Hann window)", ("sans-serif", 20))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(80)
-        .build_cartesian_2d(0.0..F_MAX, 0.0..top.max(1e-12))
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("frequency [Hz]")
-        .y_desc("amplitude")
-        .label_style(("sans-serif", 14))
-        .draw()
-        .map_err(err)?;
+    let mut chart = panel(
+        &areas[2],
+        "amplitude spectra (Hann window)",
+        (0.0..F_MAX, 0.0..top.max(1e-12)),
+        ("frequency [Hz]", "amplitude"),
+    )?;
     for (s, label, colour) in spectra {
         chart
             .draw_series(LineSeries::new(s, colour.stroke_width(2)))
