@@ -128,6 +128,61 @@ fn exited_equations_match_the_separately_derived_three_dof_form() {
 }
 
 #[test]
+fn the_closed_form_after_exit_is_the_general_assembly_solved() {
+    // Model::exited_accelerations (the fast path of the derivative after the exit) against
+    // the general assembly of equations_of solved with x_r frozen, at random states, ground
+    // inputs and parameter sets.
+    let mut rng = Rng::new(11);
+    for set in 0..20 {
+        let mut p = Params::default();
+        if set > 0 {
+            p.stand_m *= rng.uniform(0.5, 2.0);
+            p.sight_m *= rng.uniform(0.5, 2.0);
+            p.sight_h *= rng.uniform(0.2, 2.0);
+            p.legs_k1 *= rng.uniform(0.3, 3.0);
+            p.legs_c2 *= rng.uniform(0.3, 3.0);
+            p.sight_k *= rng.uniform(0.3, 3.0);
+            p.stand_j *= rng.uniform(0.5, 2.0);
+        }
+        let model = Model::new(p).unwrap();
+        for _ in 0..50 {
+            let q = [
+                rng.uniform(-0.2, 0.2),
+                rng.uniform(-0.5, 0.5),
+                rng.uniform(-0.5, 0.5),
+                1.1,
+            ];
+            let qd = [
+                rng.uniform(-2.0, 2.0),
+                rng.uniform(-4.0, 4.0),
+                rng.uniform(-10.0, 10.0),
+                49.0,
+            ];
+            let x = state(q, qd);
+            let inp = Inputs {
+                y1: rng.uniform(-0.01, 0.01),
+                y2: rng.uniform(-0.01, 0.01),
+                v1: rng.uniform(-0.1, 0.1),
+                v2: rng.uniform(-0.1, 0.1),
+            };
+            let general = model
+                .equations(1.0, &x, Phase::Exited, &inp)
+                .solve(Phase::Exited.frozen())
+                .unwrap();
+            let fast = model.exited_accelerations(&x, &inp).unwrap();
+            for i in 0..4 {
+                assert!(
+                    (fast[i] - general[i]).abs() <= 1e-12 * (1.0 + general.amax()),
+                    "set {set}, q̈[{i}]: {} vs {}",
+                    fast[i],
+                    general[i]
+                );
+            }
+        }
+    }
+}
+
+#[test]
 fn mass_matrix_symmetric_positive_definite_in_every_phase() {
     let model = Model::new(Params::default()).unwrap();
     let mut rng = Rng::new(2026);

@@ -252,6 +252,12 @@ impl Model {
         phase: Phase,
         inp: &Inputs,
     ) -> Option<Accelerations> {
+        if phase == Phase::Exited {
+            return Some(Accelerations {
+                qdd: self.exited_accelerations(x, inp)?,
+                stop_reaction: 0.0,
+            });
+        }
         let eq = self.equations(t, x, phase, inp);
         let frozen = phase.frozen();
         let qdd = eq.solve(frozen)?;
@@ -261,6 +267,38 @@ impl Model {
             0.0
         };
         Some(Accelerations { qdd, stop_reaction })
+    }
+
+    /// q̈ after the exit [eq:exited], in closed form: the assembly of `equations_of` for the
+    /// stand, the massless tube and its sight, x_r frozen, written out. With s, c the sine and
+    /// cosine of φ_p, ω = φ̇_p and S₁, S₂, S₃ the element forces:
+    /// M = [[m_p + m_v, −m_v h s, 0], [−m_v h s, J_p + m_v h², 0], [0, 0, J_v]],
+    /// f = [−(m_p + m_v) g + m_v h ω² c − S₁ − S₂, m_v g h s − l₁ S₁ + l₂ S₂ + S₃, −S₃].
+    /// (tests/physics.rs holds it to the general assembly.)
+    pub fn exited_accelerations(&self, x: &State, inp: &Inputs) -> Option<Vector4<f64>> {
+        let p = &self.params;
+        let (y, phi, phi_v) = (x[Y_P], x[PHI_P], x[PHI_V]);
+        let (v, w, w_v) = (x[4 + Y_P], x[4 + PHI_P], x[4 + PHI_V]);
+        let (s, c) = phi.sin_cos();
+        let (m_p, m_v, h) = (p.stand_m, p.sight_m, p.sight_h);
+        let s1 = p.legs_k1 * (self.preload.lambda11 + y + p.legs_l1 * phi - inp.y1)
+            + p.legs_c1 * (v + p.legs_l1 * w - inp.v1);
+        let s2 = p.legs_k2 * (self.preload.lambda12 + y - p.legs_l2 * phi - inp.y2)
+            + p.legs_c2 * (v - p.legs_l2 * w - inp.v2);
+        let s3 = p.sight_k * (self.preload.lambda31 + phi_v - phi) + p.sight_c * (w_v - w);
+        let f_y = -(m_p + m_v) * p.g + m_v * h * w * w * c - s1 - s2;
+        let f_phi = m_v * p.g * h * s - p.legs_l1 * s1 + p.legs_l2 * s2 + s3;
+        let (a, b, d) = (m_p + m_v, -m_v * h * s, p.stand_j + m_v * h * h);
+        let det = a * d - b * b;
+        if !(det > 0.0 && p.sight_j > 0.0) {
+            return None;
+        }
+        Some(Vector4::new(
+            (d * f_y - b * f_phi) / det,
+            (a * f_phi - b * f_y) / det,
+            -s3 / p.sight_j,
+            0.0,
+        ))
     }
 
     /// dx/dt for the state x = [q, q̇]. NaN where M is singular, so a solver sees it.
