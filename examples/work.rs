@@ -1,0 +1,59 @@
+//! Fixed workloads of the packaged FMU's C API, for counting the instructions the FMU's binary
+//! executes (callgrind counts them exactly and repeatably, where wall times drift):
+//! - `launch`: instantiate, initialize at rtol 1e-6, 3000 × fmi2DoStep of 1 ms, free;
+//! - `outputs`: the same, with fmi2GetReal of every Real output after each step;
+//! - `sample`: one dispersion sample: instantiate, set the parameters, initialize, one
+//!   fmi2DoStep 0-3 s, read the summary outputs, free.
+//!
+//! Run (benches/run.sh does): valgrind --tool=callgrind --collect-atstart=no
+//! --toggle-collect='fmi2*' target/release/examples/work LIBRARY MODE [RUNS]
+//! counts only what runs inside the FMU's functions.
+
+use fmi::fmi2::import::{Instance, Library};
+use shorad_launch::fmu::variables::{real_outputs, summary_outputs, GUID};
+use shorad_launch::model::{Params, PARAMS};
+
+fn main() -> Result<(), String> {
+    let mut args = std::env::args().skip(1);
+    let usage = "usage: work LIBRARY launch|outputs|sample [RUNS]";
+    let so = args.next().ok_or(usage)?;
+    let mode = args.next().ok_or(usage)?;
+    let runs: usize = args
+        .next()
+        .map_or(Ok(1), |s| s.parse())
+        .map_err(|e| format!("{e}"))?;
+    let lib = Library::load(std::path::Path::new(&so))?;
+    let all: Vec<u32> = real_outputs().map(|(vr, _)| vr).collect();
+    let summary: Vec<u32> = summary_outputs().map(|(vr, _)| vr).collect();
+    let params = Params::default();
+    let values: Vec<f64> = PARAMS.iter().map(|p| (p.get)(&params)).collect();
+    let param_vrs: Vec<u32> = (0..PARAMS.len() as u32).collect();
+    let mut out = vec![0.0; all.len()];
+    for _ in 0..runs {
+        let mut fmu = Instance::new(&lib, "work", GUID)?;
+        match mode.as_str() {
+            "launch" | "outputs" => {
+                fmu.initialize(1e-6, 3.0)?;
+                for k in 1..=3000 {
+                    fmu.step_to(k as f64 * 1e-3)?;
+                    if mode == "outputs" {
+                        fmu.get_real(&all, &mut out)?;
+                    }
+                }
+            }
+            "sample" => {
+                fmu.set_real(&param_vrs, &values)?;
+                fmu.initialize(1e-6, 3.0)?;
+                fmu.step_to(3.0)?;
+                fmu.get_real(&summary, &mut out[..summary.len()])?;
+            }
+            _ => return Err(usage.into()),
+        }
+    }
+    println!(
+        "{runs} × {mode}: {} Real outputs, first {:.6e}",
+        all.len(),
+        out[0]
+    );
+    Ok(())
+}
