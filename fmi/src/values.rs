@@ -24,6 +24,15 @@ impl<M: Model> Instance<M> {
         Ok(info)
     }
 
+    /// Whether `vr` is a variable of type `kind`: the check of every Get, without building its
+    /// description (only an error does).
+    fn check_kind(&self, vr: u32, kind: VarKind) -> Result<()> {
+        match M::variables().get(vr as usize) {
+            Some(v) if v.kind == kind => Ok(()),
+            _ => self.variable(vr, kind).map(|_| ()),
+        }
+    }
+
     /// May the variable be set in the current state?
     fn settable(&self, vr: u32, kind: VarKind) -> Result<VarInfo> {
         let v = self.variable(vr, kind)?;
@@ -83,7 +92,7 @@ impl<M: Model> Instance<M> {
                 }
                 *out = z[i];
             } else {
-                self.variable(*vr, VarKind::Float64)?;
+                self.check_kind(*vr, VarKind::Float64)?;
                 *out = self.model.get_float64(*vr)?;
             }
         }
@@ -147,7 +156,7 @@ impl<M: Model> Instance<M> {
 
     pub fn get_int32(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<()> {
         for (vr, out) in vrs.iter().zip(values) {
-            self.variable(*vr, VarKind::Int32)?;
+            self.check_kind(*vr, VarKind::Int32)?;
             *out = self.model.get_int32(*vr)?;
         }
         Ok(())
@@ -166,7 +175,7 @@ impl<M: Model> Instance<M> {
 
     pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<()> {
         for (vr, out) in vrs.iter().zip(values) {
-            self.variable(*vr, VarKind::Boolean)?;
+            self.check_kind(*vr, VarKind::Boolean)?;
             *out = self.model.get_boolean(*vr)?;
         }
         Ok(())
@@ -183,7 +192,7 @@ impl<M: Model> Instance<M> {
     /// Checks string value references (no model here has String variables).
     pub fn check_strings(&self, vrs: &[u32]) -> Result<()> {
         for vr in vrs {
-            self.variable(*vr, VarKind::String)?;
+            self.check_kind(*vr, VarKind::String)?;
         }
         Err("this model has no String variables".into())
     }
