@@ -18,6 +18,24 @@ fn state(q: [f64; 4], qd: [f64; 4]) -> State {
     x
 }
 
+/// A random state after the exit: coordinates and rates of the launcher, the missile's at
+/// their exit values.
+fn exited_state(rng: &mut Rng) -> ([f64; 4], [f64; 4]) {
+    let q = [
+        rng.uniform(-0.2, 0.2),
+        rng.uniform(-0.5, 0.5),
+        rng.uniform(-0.5, 0.5),
+        1.1,
+    ];
+    let qd = [
+        rng.uniform(-2.0, 2.0),
+        rng.uniform(-4.0, 4.0),
+        rng.uniform(-10.0, 10.0),
+        49.0,
+    ];
+    (q, qd)
+}
+
 fn close(a: f64, b: f64, rel: f64) -> bool {
     (a - b).abs() <= rel * b.abs().max(1e-3)
 }
@@ -82,18 +100,7 @@ fn exited_equations_match_the_separately_derived_three_dof_form() {
     let model = Model::new(p).unwrap();
     let mut rng = Rng::new(7);
     for _ in 0..200 {
-        let q = [
-            rng.uniform(-0.2, 0.2),
-            rng.uniform(-0.5, 0.5),
-            rng.uniform(-0.5, 0.5),
-            1.1,
-        ];
-        let qd = [
-            rng.uniform(-2.0, 2.0),
-            rng.uniform(-4.0, 4.0),
-            rng.uniform(-10.0, 10.0),
-            49.0,
-        ];
+        let (q, qd) = exited_state(&mut rng);
         let x = state(q, qd);
         let inp = Inputs::default();
         let eq = model.equations(1.0, &x, Phase::Exited, &inp);
@@ -146,18 +153,7 @@ fn the_closed_form_after_exit_is_the_general_assembly_solved() {
         }
         let model = Model::new(p).unwrap();
         for _ in 0..50 {
-            let q = [
-                rng.uniform(-0.2, 0.2),
-                rng.uniform(-0.5, 0.5),
-                rng.uniform(-0.5, 0.5),
-                1.1,
-            ];
-            let qd = [
-                rng.uniform(-2.0, 2.0),
-                rng.uniform(-4.0, 4.0),
-                rng.uniform(-10.0, 10.0),
-                49.0,
-            ];
+            let (q, qd) = exited_state(&mut rng);
             let x = state(q, qd);
             let inp = Inputs {
                 y1: rng.uniform(-0.01, 0.01),

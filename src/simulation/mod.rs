@@ -199,12 +199,17 @@ impl Simulator {
     /// event, or the point a Model Exchange importer completed).
     pub fn watch_point(&mut self) {
         let dx = self.derivative();
+        self.take_point(&dx);
+    }
+
+    /// Takes the current point, where the state's rate is `dx`, into the summary.
+    fn take_point(&mut self, dx: &State) {
         self.summary.point(
             &self.watched,
             &Point {
                 t: self.t,
                 y: &self.x,
-                dy: &dx,
+                dy: dx,
             },
         );
     }
@@ -407,14 +412,7 @@ impl Simulator {
                 self.needs_restart = false;
                 self.summary.until = self.t;
                 let dx = *self.solver.derivative();
-                self.summary.point(
-                    &self.watched,
-                    &Point {
-                        t: self.t,
-                        y: &self.x,
-                        dy: &dx,
-                    },
-                );
+                self.take_point(&dx);
             }
             // Served from the last step's interpolant when it covers t_out.
             if t_out <= self.solver.t() {
