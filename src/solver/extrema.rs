@@ -72,12 +72,6 @@ impl<const N: usize> Linear<N> {
         b[i] = 1.0;
         Self::new(SVector::zeros(), b, 0.0)
     }
-    pub fn a(&self) -> &SVector<f64, N> {
-        &self.a
-    }
-    pub fn b(&self) -> &SVector<f64, N> {
-        &self.b
-    }
     #[inline]
     pub fn value(&self, y: &SVector<f64, N>, dy: &SVector<f64, N>) -> f64 {
         match self.shape {
@@ -88,7 +82,7 @@ impl<const N: usize> Linear<N> {
     }
     /// a·u + b·v over the nonzero components.
     #[inline]
-    pub fn dot(&self, u: &SVector<f64, N>, v: &SVector<f64, N>) -> f64 {
+    fn dot(&self, u: &SVector<f64, N>, v: &SVector<f64, N>) -> f64 {
         let a = self.nonzero[..self.na]
             .iter()
             .map(|&(k, _)| self.a[k] * u[k]);
