@@ -276,7 +276,7 @@ fn energy_is_conserved_after_exit() {
     let mut worst: f64 = 0.0;
     for k in 1..=300 {
         sim.advance_to(k as f64 * 0.01).unwrap();
-        let e = model.energy(sim.time(), sim.state(), Phase::Exited, &Inputs::default());
+        let e = model.energy(sim.time(), &sim.state(), Phase::Exited, &Inputs::default());
         worst = worst.max(((e - e0) / e0).abs());
     }
     println!("3-DOF: max |E-E0|/|E0| = {worst:.2e}");

@@ -40,7 +40,7 @@ impl Launcher {
     }
 
     pub(super) fn me_states(&mut self, x: &mut [f64]) -> Result<(), String> {
-        let state = self.with_current(|sim| *sim.state())?;
+        let state = self.with_current(|sim| sim.state())?;
         x.copy_from_slice(state.as_slice());
         Ok(())
     }
@@ -141,7 +141,7 @@ fn jacobian_product(
         .map(|vr| direction(*vr))
         .collect::<Result<Vec<_>, _>>()?;
     dv_unknown.fill(0.0);
-    let (x0, u0) = (*sim.state(), *sim.inputs());
+    let (x0, u0) = (sim.state(), *sim.inputs());
     for ((dx, du, scale), dv) in directions.iter().zip(dv_known) {
         if *dv == 0.0 {
             continue;

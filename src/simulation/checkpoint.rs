@@ -117,7 +117,7 @@ impl Simulator {
     pub fn checkpoint(&self) -> Checkpoint {
         let solver = if self.needs_restart {
             SolverRecord::Restart {
-                x: self.x,
+                x: self.state(),
                 piece: self.piece,
                 keep_step: self.keep_step,
                 rtol: self.solver.tolerances().rtol,

@@ -72,14 +72,18 @@ impl EventFunctions<STATES, EVENTS> for Segment<'_> {
 
 /// A launch in progress: the model, the integrator, the phase, and what happened so far.
 /// Its serialized form is a [`Checkpoint`], checked field by field on the way back in.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug)]
 pub struct Simulator {
     model: Model,
     solver: Tsit5<STATES>,
     phase: Phase,
     inputs: Inputs,
     t: f64,
+    /// The state at `t`, unless `x_lazy`: then the state is the last step's dense output at
+    /// `t`, made only when something asks for it (a communication point inside a step that
+    /// nothing reads costs no interpolation).
     x: State,
+    x_lazy: bool,
     release_time: Option<f64>,
     exit: Option<ExitValues>,
     needs_restart: bool,
@@ -134,6 +138,7 @@ impl Simulator {
             inputs: Inputs::default(),
             t: t0,
             x,
+            x_lazy: false,
             release_time: None,
             exit: None,
             needs_restart: true,
@@ -198,6 +203,7 @@ impl Simulator {
     /// Takes the current point into the summary (after a restart: the right limit of an
     /// event, or the point a Model Exchange importer completed).
     pub fn watch_point(&mut self) {
+        self.materialize();
         let dx = self.derivative();
         self.take_point(&dx);
     }
@@ -217,8 +223,33 @@ impl Simulator {
     pub fn time(&self) -> f64 {
         self.t
     }
-    pub fn state(&self) -> &State {
-        &self.x
+    /// The state now.
+    pub fn state(&self) -> State {
+        if self.x_lazy {
+            self.solver.interpolate(self.t)
+        } else {
+            self.x
+        }
+    }
+
+    /// Makes the state at `t` if it was left to the dense output.
+    fn materialize(&mut self) {
+        if self.x_lazy {
+            self.x = self.solver.interpolate(self.t);
+            self.x_lazy = false;
+        }
+    }
+
+    /// Moves to `t` inside the last step, leaving the state to the dense output (or taking
+    /// the solver's point itself when `t` is it).
+    fn move_inside_step(&mut self, t: f64) {
+        self.t = t;
+        if t == self.solver.t() {
+            self.x = *self.solver.y();
+            self.x_lazy = false;
+        } else {
+            self.x_lazy = true;
+        }
     }
     pub fn phase(&self) -> Phase {
         self.phase
@@ -256,12 +287,13 @@ impl Simulator {
     pub fn set_state(&mut self, phase: Phase, x: State) {
         self.phase = phase;
         self.x = x;
+        self.x_lazy = false;
         self.restart_here();
     }
 
     /// The outputs at the current time.
     pub fn outputs(&self) -> Outputs {
-        self.outputs_with(&self.x, &self.inputs)
+        self.outputs_with(&self.state(), &self.inputs)
     }
 
     /// The outputs at the current time and phase for another state and other inputs.
@@ -277,18 +309,21 @@ impl Simulator {
     /// Model Exchange: the importer integrates and sets time and state directly. The
     /// thrust-law piece stays until the next event is handled (`settle`).
     pub fn set_time(&mut self, t: f64) {
+        self.materialize();
         self.t = t;
         self.restart_here();
     }
 
     pub fn set_continuous_state(&mut self, x: State) {
         self.x = x;
+        self.x_lazy = false;
         self.restart_here();
     }
 
     /// Drops what the solver computed beyond the current point: the next advance restarts
     /// from (t, x).
     fn restart_here(&mut self) {
+        self.materialize();
         self.pending = None;
         self.needs_restart = true;
         self.keep_step = false;
@@ -297,13 +332,13 @@ impl Simulator {
     /// dx/dt now.
     pub fn derivative(&self) -> State {
         self.model
-            .derivative(self.now(), &self.x, self.phase, &self.inputs)
+            .derivative(self.now(), &self.state(), self.phase, &self.inputs)
     }
 
     /// The phase's event indicators now (an event where one falls through zero).
     pub fn event_indicators(&self) -> [f64; EVENTS] {
         self.model
-            .event_functions(self.now(), &self.x, self.phase, &self.inputs)
+            .event_functions(self.now(), &self.state(), self.phase, &self.inputs)
     }
 
     /// The next thrust breakpoint after now, if any (a time event).
@@ -316,6 +351,7 @@ impl Simulator {
     /// change). Returns whether a transition was applied and whether it changed the state's
     /// values.
     pub fn settle(&mut self) -> (bool, bool) {
+        self.materialize();
         self.piece = self.model.schedule.piece_at(self.t);
         let (mut any, mut changed) = (false, false);
         for _ in 0..3 {
@@ -383,12 +419,12 @@ impl Simulator {
             // A breakpoint or an event the solver has reached: take it once we are there.
             if let Some((index, te)) = self.pending {
                 if te > t_out {
-                    self.t = t_out;
-                    self.x = self.solver.interpolate(t_out);
+                    self.move_inside_step(t_out);
                     return Ok(reached);
                 }
                 self.t = te;
                 self.x = *self.solver.y();
+                self.x_lazy = false;
                 self.watch_to(te);
                 self.pending = None;
                 self.needs_restart = true;
@@ -416,16 +452,13 @@ impl Simulator {
             }
             // Served from the last step's interpolant when it covers t_out.
             if t_out <= self.solver.t() {
-                self.x = if t_out == self.solver.t() {
-                    *self.solver.y()
-                } else {
-                    self.solver.interpolate(t_out)
-                };
-                self.t = t_out;
+                self.move_inside_step(t_out);
                 return Ok(reached);
             }
             // The rest of the last step lies before t_out: take it in before the next step.
             self.watch_to(self.solver.t());
+            // The state at the communication point stays if the step fails.
+            self.materialize();
             let hard = self.next_breakpoint_after(self.solver.t());
             let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
             let mut g = self.g;
