@@ -179,23 +179,28 @@ impl Simulator {
         // interpolant's.
         let (ts, ys, dys) = self.solver.step_start();
         let start = if from == ts {
-            (*ys, dys)
+            [*ys, dys, self.solver.curvature(ts)]
         } else {
-            let j = self.solver.interpolate_jet(from);
-            (j[0], j[1])
+            self.solver.interpolate_jet(from)
         };
         let end = if t == self.solver.t() {
-            (*self.solver.y(), *self.solver.derivative())
+            [
+                *self.solver.y(),
+                *self.solver.derivative(),
+                self.solver.curvature(t),
+            ]
         } else {
-            let j = self.solver.interpolate_jet(t);
-            (j[0], j[1])
+            self.solver.interpolate_jet(t)
         };
         let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
         let mut exact = |t: f64, y: &State| seg.rhs(t, y);
         summary.stretch(
             &self.watched,
             &self.solver,
-            [(from, &start.0, &start.1), (t, &end.0, &end.1)],
+            [
+                (from, &start[0], &start[1], &start[2]),
+                (t, &end[0], &end[1], &end[2]),
+            ],
             &mut exact,
         );
     }

@@ -5,7 +5,7 @@
 
 use crate::model::kinematics::{PHI_P, PHI_V, Y_P};
 use crate::model::{Inputs, Model, State, STATES};
-use crate::solver::extrema::{Components, Dense, Linear, Measure, Point, Record};
+use crate::solver::extrema::{Dense, Linear, Measure, Point, Record};
 
 /// The watched quantities, in the order of the summary table.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -105,20 +105,23 @@ impl Summary {
         self.until = self.until.max(p.t);
     }
 
-    /// Takes in a stretch of a step whose dense output is `dense`, given (t, y, y') at both
-    /// ends, y' the one to count there (the equations' where known: at the step's ends and at
-    /// an event, the left limit); `exact` evaluates the state's rate from the equations.
+    /// Takes in a stretch of a step whose dense output is `dense`, given (t, y, y', y'') at
+    /// both ends, y' the one to count there (the equations' where known: at the step's ends
+    /// and at an event, the left limit); `exact` evaluates the state's rate from the
+    /// equations.
     pub fn stretch(
         &mut self,
         f: &Functionals,
         dense: &dyn Dense<STATES>,
-        ends: [(f64, &State, &State); 2],
+        ends: [(f64, &State, &State, &State); 2],
         exact: &mut dyn FnMut(f64, &State) -> State,
     ) {
-        let mut y = Components::new(dense);
         for (k, w) in Watched::ALL.iter().enumerate() {
-            let [a, b] = ends.map(|(t, x, dx)| (t, f[k].value(x, dx), f[k].slope(t, dx, &mut y)));
-            self.records[k].step(&f[k], w.measure(), [a, b], &mut y, dense, exact);
+            let [a, b] = ends.map(|(t, x, dx, ddx)| {
+                let (v, s) = f[k].value_slope(x, dx, ddx);
+                (t, v, s)
+            });
+            self.records[k].step(&f[k], w.measure(), [a, b], dense, exact);
         }
         self.until = ends[1].0;
     }

@@ -77,19 +77,25 @@ impl<const N: usize> Linear<N> {
         match self.shape {
             Shape::State(k) => y[k],
             Shape::Rate(k) => dy[k],
-            Shape::General => self.c + self.dot(y, dy),
+            Shape::General => self.c + self.a.dot(y) + self.b.dot(dy),
         }
     }
-    /// a·u + b·v over the nonzero components.
+    /// (f, f') at a point where the state and its first two rates are `y`, `dy`, `ddy`.
     #[inline]
-    fn dot(&self, u: &SVector<f64, N>, v: &SVector<f64, N>) -> f64 {
-        let a = self.nonzero[..self.na]
-            .iter()
-            .map(|&(k, _)| self.a[k] * u[k]);
-        let b = self.nonzero[..self.nb]
-            .iter()
-            .map(|&(_, k)| self.b[k] * v[k]);
-        a.chain(b).sum()
+    pub fn value_slope(
+        &self,
+        y: &SVector<f64, N>,
+        dy: &SVector<f64, N>,
+        ddy: &SVector<f64, N>,
+    ) -> (f64, f64) {
+        match self.shape {
+            Shape::State(k) => (y[k], dy[k]),
+            Shape::Rate(k) => (dy[k], ddy[k]),
+            Shape::General => (
+                self.c + self.a.dot(y) + self.b.dot(dy),
+                self.a.dot(dy) + self.b.dot(ddy),
+            ),
+        }
     }
     pub fn uses_rate(&self) -> bool {
         self.nb > 0
@@ -121,25 +127,6 @@ impl<const N: usize> Linear<N> {
             (t0, h) = (c.t0, c.h);
         }
         Along { t0, h, poly: p }
-    }
-
-    /// f' at a point of the step where the state's rate is `dy`: a·y' + b·y'', y'' from the
-    /// components along the step.
-    pub fn slope(&self, t: f64, dy: &SVector<f64, N>, y: &mut Components<'_, N>) -> f64 {
-        match self.shape {
-            Shape::State(k) => return dy[k],
-            Shape::Rate(k) => return y.get(k).curvature(t),
-            Shape::General => {}
-        }
-        let a: f64 = self.nonzero[..self.na]
-            .iter()
-            .map(|&(k, _)| self.a[k] * dy[k])
-            .sum();
-        let b: f64 = self.nonzero[..self.nb]
-            .iter()
-            .map(|&(_, k)| self.b[k] * y.get(k).curvature(t))
-            .sum();
-        a + b
     }
 }
 
@@ -261,31 +248,52 @@ impl Record {
     }
 
     /// Takes in a stretch of a step: the quantity's value and slope at both ends, `ends`
-    /// (t, f, f'), as they count there (one-sided limits at an event); `y` the state's
-    /// components along the step, from which the quantity along it is made if an extremum or
-    /// a crossing is to be located. `exact` gives y' at an interior point from the equations,
-    /// for a quantity that uses y' and may set a new peak there (`dense` gives the state there).
-    #[allow(clippy::too_many_arguments)]
+    /// (t, f, f'), as they count there (one-sided limits at an event); `dense` the step's
+    /// dense output, on which the quantity is made (from the state's components) if an
+    /// extremum or a crossing is to be located. `exact` gives y' at an interior point from
+    /// the equations, for a quantity that uses y' and may set a new peak there.
+    #[inline]
     pub fn step<const N: usize>(
         &mut self,
         w: &Linear<N>,
         m: Measure,
         ends: [(f64, f64, f64); 2],
-        y: &mut Components<'_, N>,
         dense: &dyn Dense<N>,
         exact: &mut dyn FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
     ) {
         let [(t0, f0, s0), (t1, f1, s1)] = ends;
-        let mut along = None;
         // An interior extremum where the slope changes sign (a maximum of f only, for Max).
         let turns = match m {
             Measure::Abs => (s0 > 0.0 && s1 < 0.0) || (s0 < 0.0 && s1 > 0.0),
             Measure::Max => s0 > 0.0 && s1 < 0.0,
         };
-        let mut pieces = [(t0, f0), (t1, f1), (t1, f1)];
         if turns && t1 > t0 {
+            return self.turning(w, m, ends, dense, exact);
+        }
+        // The ends are the stretch's extremes: the common case, with nothing to locate
+        // unless |f| falls into the band.
+        self.offer(measured(m, f0), t0);
+        self.offer(measured(m, f1), t1);
+        let band = SETTLING_SHARE * self.peak.abs();
+        self.settle(w, band, (t0, f0), (t1, f1), &mut None, dense);
+    }
+
+    /// A stretch with a turn inside: located where it can change the records.
+    #[inline(never)]
+    fn turning<const N: usize>(
+        &mut self,
+        w: &Linear<N>,
+        m: Measure,
+        ends: [(f64, f64, f64); 2],
+        dense: &dyn Dense<N>,
+        exact: &mut dyn FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
+    ) {
+        let [(t0, f0, s0), (t1, f1, s1)] = ends;
+        let f = w.along(&mut Components::new(dense));
+        let mut pieces = [(t0, f0), (t1, f1), (t1, f1)];
+        // As if there were no turn where the records come out the same.
+        if self.turn_matters(m, &f, f0, f1) {
             let tol = 1e-13 + 4.0 * f64::EPSILON * t1.abs();
-            let f = *along.get_or_insert_with(|| w.along(y));
             let tm = find_root(|t| f.slope(t), t0, t1, s0, s1, tol);
             let mut fm = f.value(tm);
             if w.uses_rate() && measured(m, fm) > 0.99 * self.peak {
@@ -297,25 +305,63 @@ impl Record {
         for &(t, f) in &pieces {
             self.offer(measured(m, f), t);
         }
-        // Settling: the last time |f| is at or above the share of the peak.
         let band = SETTLING_SHARE * self.peak.abs();
-        for k in 0..2 {
-            let ((ta, fa), (tb, fb)) = (pieces[k], pieces[k + 1]);
-            if tb <= ta {
-                continue;
-            }
-            if fb.abs() >= band {
-                self.last_above = tb;
-            } else if fa.abs() >= band {
-                let f = *along.get_or_insert_with(|| w.along(y));
-                let g = |t: f64| f.value(t).abs() - band;
-                let tol = 1e-12 + 4.0 * f64::EPSILON * tb.abs();
-                // The root on b's side has g < 0: the crossing is the last point at or above
-                // the band to within the tolerance.
-                let tc = find_root(g, ta, tb, fa.abs() - band, fb.abs() - band, tol);
-                self.last_above = self.last_above.max(tc);
-            }
+        let mut along = Some(f);
+        self.settle(w, band, pieces[0], pieces[1], &mut along, dense);
+        self.settle(w, band, pieces[1], pieces[2], &mut along, dense);
+    }
+
+    /// Whether a turn inside a step, between values `f0` and `f1` at its ends, can change the
+    /// records. The turn's value is at most the bound of |f| on the step: at most 0.99 of
+    /// the peak, it neither sets a new peak nor calls for the exact rate there, and the
+    /// settling depends on it only if |f1| lies inside the band and the bound does not.
+    fn turn_matters(&self, m: Measure, f: &Along, f0: f64, f1: f64) -> bool {
+        let bound = f.poly.bound();
+        let peak = self.peak.max(measured(m, f0)).max(measured(m, f1));
+        let band = SETTLING_SHARE * peak.abs();
+        !(bound <= 0.99 * self.peak && (f1.abs() >= band || bound < band))
+    }
+
+    /// Settling on one monotone piece from a to b: the last time |f| is at or above `band`
+    /// (the share of the peak). `along` is the quantity along the step, if made already.
+    #[inline]
+    fn settle<const N: usize>(
+        &mut self,
+        w: &Linear<N>,
+        band: f64,
+        (ta, fa): (f64, f64),
+        (tb, fb): (f64, f64),
+        along: &mut Option<Along>,
+        dense: &dyn Dense<N>,
+    ) {
+        if tb <= ta {
+            return;
         }
+        if fb.abs() >= band {
+            self.last_above = tb;
+        } else if fa.abs() >= band {
+            self.cross(w, band, (ta, fa), (tb, fb), along, dense);
+        }
+    }
+
+    /// |f| falls into the band between a and b: the crossing, located on the step.
+    #[inline(never)]
+    fn cross<const N: usize>(
+        &mut self,
+        w: &Linear<N>,
+        band: f64,
+        (ta, fa): (f64, f64),
+        (tb, fb): (f64, f64),
+        along: &mut Option<Along>,
+        dense: &dyn Dense<N>,
+    ) {
+        let f = *along.get_or_insert_with(|| w.along(&mut Components::new(dense)));
+        let g = |t: f64| f.value(t).abs() - band;
+        let tol = 1e-12 + 4.0 * f64::EPSILON * tb.abs();
+        // The root on b's side has g < 0: the crossing is the last point at or above the
+        // band to within the tolerance.
+        let tc = find_root(g, ta, tb, fa.abs() - band, fb.abs() - band, tol);
+        self.last_above = self.last_above.max(tc);
     }
 
     /// Whether the record is a possible one of a run whose records reach `until` (finite, a

@@ -31,6 +31,11 @@ impl Poly {
             .fold(0.0, |acc, j| acc * s + j as f64 * self.0[j])
     }
 
+    /// A bound of |p(s)| for s in [0, 1]: Σ |c[j]|.
+    pub fn bound(&self) -> f64 {
+        self.0.iter().map(|c| c.abs()).sum()
+    }
+
     /// self += k · q, in place.
     pub fn add_scaled(&mut self, k: f64, q: &Poly) {
         for (x, y) in self.0.iter_mut().zip(&q.0) {

@@ -530,6 +530,29 @@ impl<const N: usize> Tsit5<N> {
         out
     }
 
+    /// y''(t) of the last step's dense output (zero after a restart, where there is none).
+    pub fn curvature(&self, t: f64) -> SVector<f64, N> {
+        if self.h_prev == 0.0 {
+            return SVector::zeros();
+        }
+        let h = self.h_prev;
+        let inside;
+        let w = if t == self.t_prev {
+            &CURVATURE_WEIGHTS[0]
+        } else if t == self.t_end {
+            &CURVATURE_WEIGHTS[1]
+        } else {
+            inside = dense_weights(Jet((t - self.t_prev) / h, 1.0, 0.0)).map(|w| w.2);
+            &inside
+        };
+        let d = &self.dense;
+        let mut out = SVector::zeros();
+        for (i, w) in w.iter().enumerate() {
+            out += (w / (h * h)) * d[i + 1];
+        }
+        out
+    }
+
     /// The start of the last step: (t, y, y'), y' the equations' (its first stage).
     pub fn step_start(&self) -> (f64, &SVector<f64, N>, SVector<f64, N>) {
         if self.h_used == 0.0 {
@@ -552,6 +575,10 @@ impl<const N: usize> Tsit5<N> {
         self.f = sys.rhs(t, &y);
     }
 }
+
+/// The weights' second derivatives at the step's start and end (θ = 0 and 1).
+static CURVATURE_WEIGHTS: std::sync::LazyLock<[[f64; 7]; 2]> =
+    std::sync::LazyLock::new(|| [0.0, 1.0].map(|s| dense_weights(Jet(s, 1.0, 0.0)).map(|w| w.2)));
 
 /// The dense-output weights as polynomials in the step fraction (degree 4), expanded once.
 static WEIGHTS: std::sync::LazyLock<[Poly; 7]> =
