@@ -43,6 +43,12 @@ pub struct CoSimOptions {
 /// Refuses non-finite numbers produced by the model: the call is discarded (the importer may
 /// retry, e.g. with a smaller step) instead of returning OK with them.
 pub(crate) fn finite(what: &str, values: &[f64]) -> Result<()> {
+    // v - v is 0 for a finite v and NaN otherwise: one subtraction and one addition a value.
+    #[allow(clippy::eq_op)] // the point: NaN for inf and NaN, 0 for every finite number
+    let probe: f64 = values.iter().map(|v| v - v).sum();
+    if probe == 0.0 {
+        return Ok(());
+    }
     match values.iter().position(|v| !v.is_finite()) {
         None => Ok(()),
         Some(i) => Err(FmiError::Discard(format!(
@@ -219,6 +225,7 @@ impl<M: Model> Instance<M> {
 
     /// The checks of a Co-Simulation step from `t` by `h`: finite, from where the last step
     /// ended, not past the stop time. Returns the end time.
+    #[inline]
     pub fn step_end(&self, t: f64, h: f64) -> Result<f64> {
         if !t.is_finite() {
             return Err(format!("currentCommunicationPoint {t} is not finite").into());

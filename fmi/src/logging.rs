@@ -140,10 +140,15 @@ impl Logger {
     /// Sends `message` in `category` if that category is enabled. Formats it into the
     /// logger's buffer (a fresh one only if the importer's logger calls back into the FMU
     /// while it is in use).
+    #[inline]
     pub fn log(&self, status: Status, category: usize, message: fmt::Arguments<'_>) {
-        if !self.enabled(category) {
-            return;
+        if self.enabled(category) {
+            self.log_enabled(status, category, message);
         }
+    }
+
+    #[inline(never)]
+    fn log_enabled(&self, status: Status, category: usize, message: fmt::Arguments<'_>) {
         match self.text.try_borrow_mut() {
             Ok(mut text) => self.send(&mut text, status, category, message),
             Err(_) => self.send(&mut Vec::new(), status, category, message),

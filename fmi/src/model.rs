@@ -233,6 +233,15 @@ pub trait Model: Clone + 'static {
     fn new() -> Self;
 
     fn get_float64(&mut self, vr: u32) -> FmiResult<f64>;
+    /// The values of several Float64 variables of the table at once (each reference has
+    /// been checked to be one); a model that makes what its outputs need in parts can make
+    /// each part once here. By default, `get_float64` of each.
+    fn get_float64s(&mut self, vrs: &[u32], values: &mut [f64]) -> FmiResult<()> {
+        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+            *out = self.get_float64(*vr)?;
+        }
+        Ok(())
+    }
     /// Called with a finite value inside the variable's declared range, allowed by its
     /// causality and variability in the current state.
     fn set_float64(&mut self, vr: u32, value: f64) -> FmiResult<()>;

@@ -66,6 +66,14 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_float64(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<()> {
+        if !self.rules.extra_variables {
+            // Every reference is one of the table's: checked first, then read in one go.
+            for vr in vrs {
+                self.check_kind(*vr, VarKind::Float64)?;
+            }
+            self.model.get_float64s(vrs, values)?;
+            return finite("value", values);
+        }
         let time = self.time_reference();
         // The event indicators, evaluated at most once a call, on the stack for up to
         // INDICATORS_ON_STACK of them (a heap buffer only beyond).

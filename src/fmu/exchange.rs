@@ -16,7 +16,7 @@ const STEP: f64 = 1e-3;
 
 impl Launcher {
     pub(super) fn sim_mut(&mut self) -> Result<&mut Simulator, String> {
-        self.cache = None;
+        self.cache.clear();
         self.sim
             .as_mut()
             .ok_or_else(|| "not initialized".to_string())
@@ -133,6 +133,8 @@ fn jacobian_product(
         let v = variable(*vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
         match v.access {
             Access::Real(get) => getters.push(get),
+            // A summary output depends on no state or input directly.
+            Access::Summary(_) => getters.push(|_| 0.0),
             _ => return Err(format!("unknown {} ({vr}) is no Real output", v.name)),
         }
     }

@@ -6,6 +6,7 @@
 
 use fmi::{Causality, VarKind, Variability};
 
+use crate::model::outputs::SummaryValues;
 use crate::model::{Inputs, Outputs, ParamSpec, Params, PARAMS, STATE_SCALES};
 use crate::simulation::watch::Watched as W;
 
@@ -15,6 +16,8 @@ pub enum Access {
     Param(fn(&Params) -> f64, fn(&mut Params, f64)),
     Input(fn(&Inputs) -> f64, fn(&mut Inputs, f64)),
     Real(fn(&Outputs) -> f64),
+    /// A summary output [eq:summary-outputs]: made only when one is read.
+    Summary(fn(&SummaryValues) -> f64),
     Integer(fn(&Outputs) -> i32),
 }
 
@@ -130,6 +133,24 @@ const fn event(
         desc,
     )
 }
+/// A summary output: a running peak, its time or a settling time (continuous: it changes
+/// between events, but depends on no state or input directly).
+const fn watch(
+    name: &'static str,
+    unit: &'static str,
+    get: fn(&SummaryValues) -> f64,
+    desc: &'static str,
+) -> Variable {
+    row(
+        Causality::Output,
+        Variability::Continuous,
+        unit,
+        Access::Summary(get),
+        name,
+        desc,
+    )
+    .on(&[])
+}
 /// A continuous local.
 const fn local(
     name: &'static str,
@@ -186,29 +207,29 @@ const OUTPUTS: &[Variable] = &[
     local("der(missile.v)", "m/s2", |o| o.der_missile_v, "time derivative of the state missile.v (zero while held and after exit)").on(ALL).der("missile.v"),
     out("sensor.aAlong",  "m/s2", |o| o.sensor_along,  "virtual accelerometer at (sensor.along, sensor.across) on the stand: specific force along the stand's x axis, zeroed at rest").on(ALL),
     out("sensor.aAcross", "m/s2", |o| o.sensor_across, "virtual accelerometer: specific force along the stand's up axis, zeroed at rest").on(ALL),
-    out("stand.yMax", "m", |o| o.summary[W::StandY as usize][0], "largest |stand.y| so far, on the continuous trajectory").on(&[]),
-    out("stand.yMaxTime", "s", |o| o.summary[W::StandY as usize][1], "first time stand.yMax was reached").on(&[]),
-    out("stand.phiMax", "rad", |o| o.summary[W::StandPhi as usize][0], "largest |stand.phi| so far, on the continuous trajectory").on(&[]),
-    out("stand.phiMaxTime", "s", |o| o.summary[W::StandPhi as usize][1], "first time stand.phiMax was reached").on(&[]),
-    out("stand.wMax", "rad/s", |o| o.summary[W::StandW as usize][0], "largest |stand.w| so far, on the continuous trajectory").on(&[]),
-    out("stand.wMaxTime", "s", |o| o.summary[W::StandW as usize][1], "first time stand.wMax was reached").on(&[]),
-    out("stand.alphaMax", "rad/s2", |o| o.summary[W::StandAlpha as usize][0], "largest |stand.alpha| so far, on the continuous trajectory").on(&[]),
-    out("stand.alphaMaxTime", "s", |o| o.summary[W::StandAlpha as usize][1], "first time stand.alphaMax was reached").on(&[]),
-    out("stand.aMax", "m/s2", |o| o.summary[W::StandA as usize][0], "largest |stand.a| so far, on the continuous trajectory").on(&[]),
-    out("stand.aMaxTime", "s", |o| o.summary[W::StandA as usize][1], "first time stand.aMax was reached").on(&[]),
-    out("sight.phiMax", "rad", |o| o.summary[W::SightPhi as usize][0], "largest |sight.phi| so far, on the continuous trajectory").on(&[]),
-    out("sight.phiMaxTime", "s", |o| o.summary[W::SightPhi as usize][1], "first time sight.phiMax was reached").on(&[]),
-    out("sight.wMax", "rad/s", |o| o.summary[W::SightW as usize][0], "largest |sight.w| so far, on the continuous trajectory").on(&[]),
-    out("sight.wMaxTime", "s", |o| o.summary[W::SightW as usize][1], "first time sight.wMax was reached").on(&[]),
-    out("sight.alphaMax", "rad/s2", |o| o.summary[W::SightAlpha as usize][0], "largest |sight.alpha| so far, on the continuous trajectory").on(&[]),
-    out("sight.alphaMaxTime", "s", |o| o.summary[W::SightAlpha as usize][1], "first time sight.alphaMax was reached").on(&[]),
-    out("legs.F1Max", "N", |o| o.summary[W::LegF1 as usize][0], "largest legs.F1 so far (the front leg's peak load), on the continuous trajectory").on(&[]),
-    out("legs.F1MaxTime", "s", |o| o.summary[W::LegF1 as usize][1], "first time legs.F1Max was reached").on(&[]),
-    out("legs.F2Max", "N", |o| o.summary[W::LegF2 as usize][0], "largest legs.F2 so far (the rear leg's peak load), on the continuous trajectory").on(&[]),
-    out("legs.F2MaxTime", "s", |o| o.summary[W::LegF2 as usize][1], "first time legs.F2Max was reached").on(&[]),
-    out("stand.phiSettle", "s", |o| o.summary[W::StandPhi as usize][2], "5 % settling time of stand.phi: the last time |stand.phi| was at or above 5 % of its peak (the current time while it still is)").on(&[]),
-    out("sight.phiSettle", "s", |o| o.summary[W::SightPhi as usize][2], "5 % settling time of sight.phi: the last time |sight.phi| was at or above 5 % of its peak (the current time while it still is)").on(&[]),
-    out("stand.aSettle", "s", |o| o.summary[W::StandA as usize][2], "5 % settling time of stand.a: the last time |stand.a| was at or above 5 % of its peak (the current time while it still is)").on(&[]),
+    watch("stand.yMax", "m", |s| s[W::StandY as usize][0], "largest |stand.y| so far, on the continuous trajectory"),
+    watch("stand.yMaxTime", "s", |s| s[W::StandY as usize][1], "first time stand.yMax was reached"),
+    watch("stand.phiMax", "rad", |s| s[W::StandPhi as usize][0], "largest |stand.phi| so far, on the continuous trajectory"),
+    watch("stand.phiMaxTime", "s", |s| s[W::StandPhi as usize][1], "first time stand.phiMax was reached"),
+    watch("stand.wMax", "rad/s", |s| s[W::StandW as usize][0], "largest |stand.w| so far, on the continuous trajectory"),
+    watch("stand.wMaxTime", "s", |s| s[W::StandW as usize][1], "first time stand.wMax was reached"),
+    watch("stand.alphaMax", "rad/s2", |s| s[W::StandAlpha as usize][0], "largest |stand.alpha| so far, on the continuous trajectory"),
+    watch("stand.alphaMaxTime", "s", |s| s[W::StandAlpha as usize][1], "first time stand.alphaMax was reached"),
+    watch("stand.aMax", "m/s2", |s| s[W::StandA as usize][0], "largest |stand.a| so far, on the continuous trajectory"),
+    watch("stand.aMaxTime", "s", |s| s[W::StandA as usize][1], "first time stand.aMax was reached"),
+    watch("sight.phiMax", "rad", |s| s[W::SightPhi as usize][0], "largest |sight.phi| so far, on the continuous trajectory"),
+    watch("sight.phiMaxTime", "s", |s| s[W::SightPhi as usize][1], "first time sight.phiMax was reached"),
+    watch("sight.wMax", "rad/s", |s| s[W::SightW as usize][0], "largest |sight.w| so far, on the continuous trajectory"),
+    watch("sight.wMaxTime", "s", |s| s[W::SightW as usize][1], "first time sight.wMax was reached"),
+    watch("sight.alphaMax", "rad/s2", |s| s[W::SightAlpha as usize][0], "largest |sight.alpha| so far, on the continuous trajectory"),
+    watch("sight.alphaMaxTime", "s", |s| s[W::SightAlpha as usize][1], "first time sight.alphaMax was reached"),
+    watch("legs.F1Max", "N", |s| s[W::LegF1 as usize][0], "largest legs.F1 so far (the front leg's peak load), on the continuous trajectory"),
+    watch("legs.F1MaxTime", "s", |s| s[W::LegF1 as usize][1], "first time legs.F1Max was reached"),
+    watch("legs.F2Max", "N", |s| s[W::LegF2 as usize][0], "largest legs.F2 so far (the rear leg's peak load), on the continuous trajectory"),
+    watch("legs.F2MaxTime", "s", |s| s[W::LegF2 as usize][1], "first time legs.F2Max was reached"),
+    watch("stand.phiSettle", "s", |s| s[W::StandPhi as usize][2], "5 % settling time of stand.phi: the last time |stand.phi| was at or above 5 % of its peak (the current time while it still is)"),
+    watch("sight.phiSettle", "s", |s| s[W::SightPhi as usize][2], "5 % settling time of sight.phi: the last time |sight.phi| was at or above 5 % of its peak (the current time while it still is)"),
+    watch("stand.aSettle", "s", |s| s[W::StandA as usize][2], "5 % settling time of stand.a: the last time |stand.a| was at or above 5 % of its peak (the current time while it still is)"),
 ];
 
 const fn parameter(p: &ParamSpec) -> Variable {
@@ -275,10 +296,7 @@ pub fn real_outputs() -> impl Iterator<Item = (u32, &'static Variable)> {
 /// [eq:summary-outputs] (peaks, their times, settling times), in table order.
 pub fn summary_outputs() -> impl Iterator<Item = (u32, &'static Variable)> {
     real_outputs().filter(|(_, v)| {
-        v.variability == Variability::Discrete
-            || ["Max", "MaxTime", "Settle"]
-                .iter()
-                .any(|s| v.name.ends_with(s))
+        v.variability == Variability::Discrete || matches!(v.access, Access::Summary(_))
     })
 }
 

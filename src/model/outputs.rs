@@ -52,10 +52,11 @@ pub struct Outputs {
     pub release_time: f64,
     /// Zero until the exit.
     pub exit: ExitValues,
-    /// The summary outputs [eq:summary-outputs] (set by the simulation): for each watched
-    /// quantity, its peak, the first time of the peak, and its 5 % settling time.
-    pub summary: [[f64; 3]; SUMMARY_QUANTITIES],
 }
+
+/// The summary outputs [eq:summary-outputs]: for each watched quantity, its peak, the first
+/// time of the peak, and its 5 % settling time.
+pub type SummaryValues = [[f64; 3]; SUMMARY_QUANTITIES];
 
 /// How many quantities the summary outputs watch.
 pub const SUMMARY_QUANTITIES: usize = 10;
@@ -98,7 +99,6 @@ impl Outputs {
             e.sight_w,
         ]
         .iter()
-        .chain(self.summary.iter().flatten())
         .all(|v| v.is_finite())
     }
 }
@@ -114,10 +114,13 @@ impl Model {
         exit: Option<&ExitValues>,
     ) -> Outputs {
         let c = self.configuration(t, x, phase, inp);
-        let qdd = self
-            .equations_of(&c, x)
-            .solve(phase.frozen())
-            .unwrap_or_else(|| nalgebra::Vector4::repeat(f64::NAN));
+        // After the exit the accelerations are in closed form; before it, the assembly solved.
+        let qdd = if phase == Phase::Exited {
+            self.exited_accelerations(x, inp)
+        } else {
+            self.equations_of(&c, x).solve(phase.frozen())
+        }
+        .unwrap_or_else(|| nalgebra::Vector4::repeat(f64::NAN));
         let (q, qd) = split(x);
         let leg = |i: usize| -c.elements[i].force(&q, &qd);
         let exit = exit.copied().unwrap_or_default();
@@ -164,7 +167,6 @@ impl Model {
             phase,
             release_time: 0.0,
             exit,
-            summary: Default::default(),
         }
     }
 

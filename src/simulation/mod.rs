@@ -307,7 +307,6 @@ impl Simulator {
             .model
             .outputs(self.now(), x, self.phase, inputs, self.exit.as_ref());
         o.release_time = self.release_time.unwrap_or(0.0);
-        o.summary = self.summary().values();
         o
     }
 

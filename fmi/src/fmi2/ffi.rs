@@ -73,7 +73,11 @@ impl Sink for ImporterLogger {
 }
 
 /// An fmi2Boolean argument, checked.
+#[inline]
 pub(crate) fn flag(v: fmi2Boolean, what: &str) -> Result<bool, String> {
+    if v == fmi2False || v == fmi2True {
+        return Ok(v == fmi2True);
+    }
     Boolean::try_from(v)
         .map(bool::from)
         .map_err(|e| format!("{what}: {e}"))
