@@ -16,7 +16,7 @@ const STEP: f64 = 1e-3;
 
 impl Launcher {
     pub(super) fn sim_mut(&mut self) -> Result<&mut Simulator, String> {
-        self.cache.clear();
+        self.point.clear();
         self.sim
             .as_mut()
             .ok_or_else(|| "not initialized".to_string())

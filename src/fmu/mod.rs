@@ -2,6 +2,7 @@
 //! layers' version-neutral [`fmi::Model`], which the FMI 2.0 and FMI 3.0 shims export.
 
 mod exchange;
+mod reads;
 pub mod variables;
 
 use fmi::{
@@ -10,10 +11,9 @@ use fmi::{
 };
 use serde::{Deserialize, Serialize};
 
-use crate::model::outputs::SummaryValues;
-use crate::model::{Inputs, Outputs, Params, Phase, State, RELATIONS};
+use crate::model::{Inputs, Params, Phase, RELATIONS};
 use crate::simulation::{Advance, Checkpoint, Simulator};
-use variables::{variable, Access, GUID, STATES, STATE_OF, VARIABLES};
+use variables::{variable, Access, GUID, STATES, VARIABLES};
 
 pub const MODEL_IDENTIFIER: &str = "ShoradLaunch";
 /// Relative tolerance of the embedded solver when the experiment gives none.
@@ -26,24 +26,8 @@ pub struct Launcher {
     params: Params,
     inputs: Inputs,
     sim: Option<Simulator>,
-    cache: Cache,
-}
-
-/// What was made for the current point, each part only when a Get asked for it.
-#[derive(Clone, Debug, Default)]
-struct Cache {
-    state: Option<State>,
-    outputs: Option<Outputs>,
-    summary: Option<SummaryValues>,
-}
-
-impl Cache {
-    /// Forgets every part (a store of three tags, not a copy of the whole).
-    fn clear(&mut self) {
-        self.state = None;
-        self.outputs = None;
-        self.summary = None;
-    }
+    /// The values of the current point, made in parts as Gets ask.
+    point: reads::Point,
 }
 
 /// The serialized form of a launcher: before initialization its settings, afterwards the
@@ -63,34 +47,6 @@ fn check_setup(params: &Params, inputs: &Inputs) -> Result<(), String> {
 }
 
 impl Launcher {
-    /// The outputs now; before the end of initialization, those of the static equilibrium.
-    fn outputs(&mut self) -> Result<&Outputs, String> {
-        if self.cache.outputs.is_none() {
-            let x = self.state()?;
-            let inputs = self.inputs;
-            self.cache.outputs = Some(self.with_current(|sim| sim.outputs_with(&x, &inputs))?);
-        }
-        Ok(self.cache.outputs.as_ref().expect("just filled"))
-    }
-
-    /// The state now (interpolated at most once a communication point).
-    fn state(&mut self) -> Result<State, String> {
-        if let Some(x) = self.cache.state {
-            return Ok(x);
-        }
-        let x = self.with_current(Simulator::state)?;
-        self.cache.state = Some(x);
-        Ok(x)
-    }
-
-    /// The summary outputs now (brought up to now at most once a communication point).
-    fn summary(&mut self) -> Result<&SummaryValues, String> {
-        if self.cache.summary.is_none() {
-            self.cache.summary = Some(self.with_current(|sim| sim.summary().values())?);
-        }
-        Ok(self.cache.summary.as_ref().expect("just filled"))
-    }
-
     /// Applies `f` to the simulation now: the live one, or before the end of initialization
     /// one built from the parameters and inputs as set.
     fn with_current<R>(&self, f: impl FnOnce(&Simulator) -> R) -> Result<R, String> {
@@ -185,63 +141,20 @@ impl fmi::Model for Launcher {
             params: Params::default(),
             inputs: Inputs::default(),
             sim: None,
-            cache: Cache::default(),
+            point: Default::default(),
         }
     }
 
     fn get_float64(&mut self, vr: u32) -> FmiResult<f64> {
-        let v = Self::var(vr)?;
-        match v.access {
-            Access::Param(get, _) => Ok(get(&self.params)),
-            Access::Input(get, _) => Ok(get(&self.inputs)),
-            // A continuous state is read from the state itself: no model evaluation needed.
-            Access::Real(get) => match STATE_OF[vr as usize] {
-                Some(i) => Ok(self.state()?[i]),
-                None => Ok(get(self.outputs()?)),
-            },
-            Access::Summary(get) => Ok(get(self.summary()?)),
-            Access::Integer(_) => Err(format!("value reference {vr} is not a Float64").into()),
-        }
+        let mut value = [0.0];
+        self.read(&[vr], &mut value)?;
+        Ok(value[0])
     }
 
     /// The parts the references need (state, outputs, summary) are made once, then each
     /// value is read off them.
     fn get_float64s(&mut self, vrs: &[u32], values: &mut [f64]) -> FmiResult<()> {
-        let (mut state, mut outputs, mut summary) = (false, false, false);
-        for vr in vrs {
-            match Self::var(*vr)?.access {
-                Access::Real(_) if STATE_OF[*vr as usize].is_some() => state = true,
-                Access::Real(_) => outputs = true,
-                Access::Summary(_) => summary = true,
-                _ => {}
-            }
-        }
-        let x = if state { self.state()? } else { State::zeros() };
-        let o = if outputs {
-            *self.outputs()?
-        } else {
-            Outputs::default()
-        };
-        let s = if summary {
-            *self.summary()?
-        } else {
-            SummaryValues::default()
-        };
-        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-            *out = match Self::var(*vr)?.access {
-                Access::Param(get, _) => get(&self.params),
-                Access::Input(get, _) => get(&self.inputs),
-                Access::Real(get) => match STATE_OF[*vr as usize] {
-                    Some(i) => x[i],
-                    None => get(&o),
-                },
-                Access::Summary(get) => get(&s),
-                Access::Integer(_) => {
-                    return Err(format!("value reference {vr} is not a Float64").into())
-                }
-            };
-        }
-        Ok(())
+        Ok(self.read(vrs, values)?)
     }
 
     /// The layer has checked the declared range.
@@ -257,7 +170,7 @@ impl fmi::Model for Launcher {
             }
             _ => return Err(format!("{} cannot be set", v.name).into()),
         }
-        self.cache.clear();
+        self.point.clear();
         Ok(())
     }
 
@@ -290,7 +203,7 @@ impl fmi::Model for Launcher {
             Simulator::new(self.params, rtol, experiment.start).map_err(|e| e.to_string())?;
         sim.set_inputs(self.inputs);
         self.sim = Some(sim);
-        self.cache.clear();
+        self.point.clear();
         Ok(())
     }
 
@@ -306,7 +219,7 @@ impl fmi::Model for Launcher {
             .as_mut()
             .ok_or_else(|| "not initialized".to_string())?;
         let before = sim.phase();
-        self.cache.clear();
+        self.point.clear();
         #[cfg(feature = "fault-injection")]
         faults::apply(sim);
         let stop = at_events == AtEvents::Stop;
@@ -382,7 +295,7 @@ impl fmi::Model for Launcher {
                     params,
                     inputs,
                     sim: None,
-                    cache: Cache::default(),
+                    point: Default::default(),
                 })
             }
             Saved::Running(c) => {
@@ -391,7 +304,7 @@ impl fmi::Model for Launcher {
                     params: c.params,
                     inputs: c.inputs,
                     sim: Some(sim),
-                    cache: Cache::default(),
+                    point: Default::default(),
                 })
             }
         }

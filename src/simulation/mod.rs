@@ -17,7 +17,8 @@ use crate::model::{
 };
 use crate::solver::extrema::Point;
 use crate::solver::{Direction, EventFunctions, OdeSystem, SolverError, Stats, Tolerances, Tsit5};
-use watch::{functionals, Functionals, Summary};
+pub use watch::StepBounds;
+use watch::{functionals, Functionals, Summary, WATCHED};
 
 /// The most solver steps one `advance_to` may take (a bound on its loop: at the default step
 /// cap a default launch needs a few hundred per simulated second).
@@ -156,19 +157,42 @@ impl Simulator {
     /// solver step at a time, so that stepping without reading costs one stretch per step).
     pub fn summary(&self) -> Summary {
         let mut summary = self.summary;
-        self.watch(&mut summary, self.t);
+        self.watch(&mut summary, self.t, &[true; WATCHED]);
+        summary
+    }
+
+    /// The same, where `bounds` holds (or is given) the bounds of the watched quantities
+    /// over the last step: a quantity they settle costs a comparison or two, and only the
+    /// others are taken in on the dense output. For reads at many points inside one step.
+    pub fn summary_with(&self, bounds: &mut StepBounds) -> Summary {
+        let mut summary = self.summary;
+        let (t0, t1) = self.solver.last_step();
+        // Strictly inside a step (at its end the state and rate are the equations', which
+        // the dense output's bounds do not cover exactly), from where the records stand.
+        if t1 > t0 && self.t > summary.until && summary.until >= t0 && self.t < self.solver.t() {
+            let key = (t0, t1, self.solver.stats().accepted, self.inputs);
+            let bounds = bounds.for_step(key, &self.watched, &self.solver);
+            let open = summary.settle_by_bounds(bounds, self.t);
+            if open.contains(&true) {
+                summary.until = self.summary.until;
+                self.watch(&mut summary, self.t, &open);
+            }
+            return summary;
+        }
+        self.watch(&mut summary, self.t, &[true; WATCHED]);
         summary
     }
 
     /// Brings the records up to the end of the solver's point (before it steps on).
     fn watch_to(&mut self, t: f64) {
         let mut summary = self.summary;
-        self.watch(&mut summary, t);
+        self.watch(&mut summary, t, &[true; WATCHED]);
         self.summary = summary;
     }
 
-    /// Brings `summary` up to `t`, inside the solver's last step, from its dense output.
-    fn watch(&self, summary: &mut Summary, t: f64) {
+    /// Brings the records of the quantities in `which` up to `t`, inside the solver's last
+    /// step, from its dense output (and `summary.until` to `t`).
+    fn watch(&self, summary: &mut Summary, t: f64, which: &[bool; WATCHED]) {
         let from = summary.until;
         let (t0, t1) = self.solver.last_step();
         if !(t > from && from >= t0 && t <= t1.max(self.solver.t())) {
@@ -202,6 +226,7 @@ impl Simulator {
                 (t, &end[0], &end[1], &end[2]),
             ],
             &mut exact,
+            which,
         );
     }
 

@@ -5,7 +5,9 @@
 
 use crate::model::kinematics::{PHI_P, PHI_V, Y_P};
 use crate::model::{Inputs, Model, State, STATES};
-use crate::solver::extrema::{Dense, Linear, Measure, Point, Record};
+use crate::solver::extrema::{
+    Along, Components, Dense, Linear, Measure, Point, Record, SETTLING_SHARE,
+};
 
 /// The watched quantities, in the order of the summary table.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -109,14 +111,19 @@ impl Summary {
     /// both ends, y' the one to count there (the equations' where known: at the step's ends
     /// and at an event, the left limit); `exact` evaluates the state's rate from the
     /// equations.
+    /// Only the quantities in `which` are taken in (the others are known to stay as they are).
     pub fn stretch(
         &mut self,
         f: &Functionals,
         dense: &dyn Dense<STATES>,
         ends: [(f64, &State, &State, &State); 2],
         exact: &mut dyn FnMut(f64, &State) -> State,
+        which: &[bool; WATCHED],
     ) {
         for (k, w) in Watched::ALL.iter().enumerate() {
+            if !which[k] {
+                continue;
+            }
             let [a, b] = ends.map(|(t, x, dx, ddx)| {
                 let (v, s) = f[k].value_slope(x, dx, ddx);
                 (t, v, s)
@@ -124,6 +131,36 @@ impl Summary {
             self.records[k].step(&f[k], w.measure(), [a, b], dense, exact);
         }
         self.until = ends[1].0;
+    }
+
+    /// Takes in a stretch inside a step whose bounds of each |f| are `bounds`, for the
+    /// quantities whose records the bounds settle: below 0.99 of its peak throughout, a
+    /// quantity neither sets a peak nor (a uses-rate one) calls for the exact rate; inside
+    /// the band throughout, its settling time stays; outside it throughout, the settling time
+    /// is the stretch's end. These are the records the full stretch would give. Returns the
+    /// quantities the bounds leave open (to be taken in by `stretch`).
+    pub fn settle_by_bounds(&mut self, bounds: &StepBounds, t: f64) -> [bool; WATCHED] {
+        // Margins for the rounding of the dense output where the stretch evaluates it.
+        const MARGIN: f64 = 1e-9;
+        let mut open = [false; WATCHED];
+        for (k, r) in self.records.iter_mut().enumerate() {
+            let (lo, hi) = bounds.abs[k];
+            let band = SETTLING_SHARE * r.peak.abs();
+            if hi.is_nan() || hi > 0.99 * r.peak {
+                open[k] = true;
+            } else if hi * (1.0 + MARGIN) < band {
+            } else if lo >= band * (1.0 + MARGIN)
+                || bounds.along[k].value(t).abs() - MARGIN * hi >= band * (1.0 + MARGIN)
+            {
+                // At or above the band at the end, below 0.99 of the peak throughout: with a
+                // turn or without, the full stretch ends with the settling time at t.
+                r.last_above = t;
+            } else {
+                open[k] = true;
+            }
+        }
+        self.until = t;
+        open
     }
 
     /// Whether the records are possible ones: each valid up to `until`, which lies within
@@ -134,5 +171,47 @@ impl Summary {
                 .iter()
                 .zip(&self.records)
                 .all(|(w, r)| r.is_valid(w.measure(), self.until) && r.time >= -bound)
+    }
+}
+
+/// Bounds of each watched |f| over one solver step, from its dense output: (lower, upper).
+/// Made once a step, when the summary is first read inside it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepBounds {
+    /// The step and the inputs they were made for: (start, end, accepted steps so far).
+    key: Option<(f64, f64, u64, Inputs)>,
+    pub abs: [(f64, f64); WATCHED],
+    /// Each quantity along the step.
+    pub along: [Along; WATCHED],
+}
+
+impl StepBounds {
+    /// The bounds for the step `key` of `dense` under functionals `f`, made if not held.
+    pub fn for_step(
+        &mut self,
+        key: (f64, f64, u64, Inputs),
+        f: &Functionals,
+        dense: &dyn Dense<STATES>,
+    ) -> &Self {
+        if self.key != Some(key) {
+            let mut y = Components::new(dense);
+            for (k, w) in f.iter().enumerate() {
+                let f = w.along(&mut y);
+                self.abs[k] = (f.poly.lower_bound(), f.poly.bound());
+                self.along[k] = f;
+            }
+            self.key = Some(key);
+        }
+        self
+    }
+}
+
+impl Default for StepBounds {
+    fn default() -> Self {
+        Self {
+            key: None,
+            abs: [(0.0, 0.0); WATCHED],
+            along: [Along::constant(0.0, 0.0); WATCHED],
+        }
     }
 }

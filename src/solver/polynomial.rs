@@ -31,6 +31,11 @@ impl Poly {
             .fold(0.0, |acc, j| acc * s + j as f64 * self.0[j])
     }
 
+    /// A lower bound of |p(s)| for s in [0, 1]: |c[0]| − Σ_{j≥1} |c[j]| (negative when none).
+    pub fn lower_bound(&self) -> f64 {
+        self.0[0].abs() - self.0[1..].iter().map(|c| c.abs()).sum::<f64>()
+    }
+
     /// A bound of |p(s)| for s in [0, 1]: Σ |c[j]|.
     pub fn bound(&self) -> f64 {
         self.0.iter().map(|c| c.abs()).sum()

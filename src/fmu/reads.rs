@@ -1,0 +1,189 @@
+//! The values of one communication point, made in parts, each part only when a Get asks for
+//! one of its variables and at most once a point: the state (interpolated on the last step's
+//! dense output), the outputs (one evaluation of the model there) and the summary outputs
+//! (brought up to the point). A Get of many variables finds the parts it needs, makes those
+//! not yet made, and copies each value from one flat table by value reference.
+
+use super::variables::{Access, STATE_OF, VARIABLES};
+use super::Launcher;
+use crate::model::{Outputs, State};
+use crate::simulation::{Simulator, StepBounds};
+
+/// The part of a point's values a Float64 variable belongs to (a bit of a mask).
+const SETUP: u8 = 1;
+const STATE: u8 = 2;
+const OUTPUTS: u8 = 4;
+const SUMMARY: u8 = 8;
+
+const COUNT: usize = VARIABLES.len();
+
+/// Each variable's part, from the table (Int32 variables belong to none).
+static PART: [u8; COUNT] = {
+    let mut part = [0; COUNT];
+    let mut i = 0;
+    while i < COUNT {
+        part[i] = match VARIABLES[i].access {
+            Access::Param(..) | Access::Input(..) => SETUP,
+            Access::Real(_) if STATE_OF[i].is_some() => STATE,
+            Access::Real(_) => OUTPUTS,
+            Access::Summary(_) => SUMMARY,
+            Access::Integer(_) => 0,
+        };
+        i += 1;
+    }
+    part
+};
+
+/// How many variables belong to `part`.
+const fn count(part: u8) -> usize {
+    let (mut n, mut i) = (0, 0);
+    while i < COUNT {
+        if PART[i] == part {
+            n += 1;
+        }
+        i += 1;
+    }
+    n
+}
+
+/// The value references of the variables of `part`, in table order.
+const fn members<const N: usize>(part: u8) -> [usize; N] {
+    let mut out = [0; N];
+    let (mut n, mut i) = (0, 0);
+    while i < COUNT {
+        if PART[i] == part {
+            out[n] = i;
+            n += 1;
+        }
+        i += 1;
+    }
+    out
+}
+
+static SETUP_VRS: [usize; count(SETUP)] = members(SETUP);
+static OUTPUT_VRS: [usize; count(OUTPUTS)] = members(OUTPUTS);
+static SUMMARY_VRS: [usize; count(SUMMARY)] = members(SUMMARY);
+
+/// What was made for the current point.
+#[derive(Clone, Debug)]
+pub(super) struct Point {
+    /// The parts made (a mask of the constants above).
+    made: u8,
+    /// Every Float64 value of the parts made, by value reference.
+    values: [f64; COUNT],
+    outputs: Option<Outputs>,
+    /// The watched quantities' bounds over the solver's last step (kept across points: one
+    /// step holds many).
+    bounds: StepBounds,
+}
+
+impl Default for Point {
+    fn default() -> Self {
+        Self {
+            made: 0,
+            values: [0.0; COUNT],
+            outputs: None,
+            bounds: StepBounds::default(),
+        }
+    }
+}
+
+impl Point {
+    /// Forgets every part (the point moved, or something it depends on was set).
+    pub(super) fn clear(&mut self) {
+        self.made = 0;
+        self.outputs = None;
+    }
+}
+
+impl Launcher {
+    /// The Float64 values of `vrs`, each a Float64 variable of the table.
+    pub(super) fn read(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
+        let mut need = 0;
+        for vr in vrs {
+            need |= PART.get(*vr as usize).copied().unwrap_or(0);
+        }
+        self.make(need)?;
+        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+            match self.point.values.get(*vr as usize) {
+                Some(v) if PART[*vr as usize] != 0 => *out = *v,
+                _ => return Err(format!("value reference {vr} is not a Float64")),
+            }
+        }
+        Ok(())
+    }
+
+    /// The outputs now (for the Int32 outputs).
+    pub(super) fn outputs(&mut self) -> Result<&Outputs, String> {
+        self.make(OUTPUTS)?;
+        Ok(self.point.outputs.as_ref().expect("made with its part"))
+    }
+
+    /// Makes the parts of `need` not yet made.
+    fn make(&mut self, need: u8) -> Result<(), String> {
+        let missing = need & !self.point.made;
+        if missing == 0 {
+            return Ok(());
+        }
+        if missing & SETUP != 0 {
+            for &i in &SETUP_VRS {
+                self.point.values[i] = match VARIABLES[i].access {
+                    Access::Param(get, _) => get(&self.params),
+                    Access::Input(get, _) => get(&self.inputs),
+                    _ => unreachable!("a setup variable is a parameter or an input"),
+                };
+            }
+        }
+        if missing & (STATE | OUTPUTS) != 0 {
+            let x = self.state()?;
+            if missing & OUTPUTS != 0 {
+                let inputs = self.inputs;
+                let o = self.with_current(|sim| sim.outputs_with(&x, &inputs))?;
+                for &i in &OUTPUT_VRS {
+                    if let Access::Real(get) = VARIABLES[i].access {
+                        self.point.values[i] = get(&o);
+                    }
+                }
+                self.point.outputs = Some(o);
+            }
+        }
+        if missing & SUMMARY != 0 {
+            let mut bounds = self.point.bounds;
+            let s = self.with_current(|sim| sim.summary_with(&mut bounds).values())?;
+            self.point.bounds = bounds;
+            for &i in &SUMMARY_VRS {
+                if let Access::Summary(get) = VARIABLES[i].access {
+                    self.point.values[i] = get(&s);
+                }
+            }
+        }
+        self.point.made |= missing;
+        Ok(())
+    }
+
+    /// The state now, into the table's state variables if not there yet.
+    fn state(&mut self) -> Result<State, String> {
+        if self.point.made & STATE != 0 {
+            return Ok(State::from_fn(|i, _| self.point.values[STATE_VR[i]]));
+        }
+        let x = self.with_current(Simulator::state)?;
+        for (i, vr) in STATE_VR.iter().enumerate() {
+            self.point.values[*vr] = x[i];
+        }
+        self.point.made |= STATE;
+        Ok(x)
+    }
+}
+
+/// The value reference of each state, in the order of the state vector.
+static STATE_VR: [usize; crate::model::STATES] = {
+    let mut vr = [0; crate::model::STATES];
+    let mut i = 0;
+    while i < COUNT {
+        if let Some(k) = STATE_OF[i] {
+            vr[k] = i;
+        }
+        i += 1;
+    }
+    vr
+};

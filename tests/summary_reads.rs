@@ -1,0 +1,41 @@
+//! The summary outputs read at a communication point inside a solver step: the route that
+//! settles quantities by their bounds over the step (`Simulator::summary_with`) gives the
+//! records the full pass over the dense output gives (`Simulator::summary`), bit for bit, at
+//! every point of launches in several parameter corners and under ground inputs.
+
+use shorad_launch::model::{Inputs, Params};
+use shorad_launch::simulation::{Simulator, StepBounds};
+
+fn compare(params: Params, inputs: Inputs, rtol: f64) -> usize {
+    let mut sim = Simulator::new(params, rtol, 0.0).expect("a valid launcher");
+    sim.set_inputs(inputs);
+    let mut bounds = StepBounds::default();
+    let mut points = 0;
+    for k in 1..=3000 {
+        let t = k as f64 * 1e-3;
+        sim.advance_to(t).expect("the launch integrates");
+        let exact = sim.summary();
+        let fast = sim.summary_with(&mut bounds);
+        assert_eq!(fast, exact, "t = {t}");
+        points += 1;
+    }
+    points
+}
+
+#[test]
+fn reads_by_bounds_give_the_records_of_the_full_pass() {
+    let mut points = compare(Params::default(), Inputs::default(), 1e-6);
+    points += compare(Params::default(), Inputs::default(), 1e-9);
+    let mut soft = Params::default();
+    soft.legs_k1 *= 0.5;
+    soft.legs_c2 *= 3.0;
+    soft.sight_k *= 0.6;
+    let ground = Inputs {
+        y1: 0.004,
+        y2: -0.003,
+        v1: 0.01,
+        v2: 0.0,
+    };
+    points += compare(soft, ground, 1e-6);
+    assert_eq!(points, 9000);
+}
