@@ -179,6 +179,76 @@ fn the_closed_form_after_exit_is_the_general_assembly_solved() {
 }
 
 #[test]
+fn the_outputs_after_exit_in_closed_form_are_those_of_the_general_assembly() {
+    // Model::outputs after the exit (closed-form accelerations and leg forces) against
+    // Model::outputs_assembled (configuration, assembly, solve), every field, at random
+    // states, ground inputs and parameter sets.
+    let mut rng = Rng::new(12);
+    let exit = shorad_launch::model::ExitValues {
+        time: 0.05,
+        x: 1.1,
+        speed: 49.0,
+        accel: 900.0,
+        mass: 16.6,
+        inertia: 5.7,
+        thrust: 17896.0,
+        sight_phi: -2e-4,
+        sight_w: 0.05,
+    };
+    for set in 0..20 {
+        let mut p = Params::default();
+        if set > 0 {
+            p.stand_m *= rng.uniform(0.5, 2.0);
+            p.sight_m *= rng.uniform(0.5, 2.0);
+            p.legs_k2 *= rng.uniform(0.3, 3.0);
+            p.legs_c1 *= rng.uniform(0.3, 3.0);
+            p.sight_c *= rng.uniform(0.3, 3.0);
+            p.sensor_along = rng.uniform(-0.5, 0.5);
+        }
+        let model = Model::new(p).unwrap();
+        for _ in 0..50 {
+            let (q, qd) = exited_state(&mut rng);
+            let x = state(q, qd);
+            let inp = Inputs {
+                y1: rng.uniform(-0.01, 0.01),
+                y2: rng.uniform(-0.01, 0.01),
+                v1: rng.uniform(-0.1, 0.1),
+                v2: rng.uniform(-0.1, 0.1),
+            };
+            let fast = model.outputs(1.0, &x, Phase::Exited, &inp, Some(&exit));
+            let general = model.outputs_assembled(1.0, &x, Phase::Exited, &inp, Some(&exit));
+            let pairs = [
+                ("stand.a", fast.stand_a, general.stand_a),
+                ("stand.alpha", fast.stand_alpha, general.stand_alpha),
+                ("sight.alpha", fast.sight_alpha, general.sight_alpha),
+                ("legs.F1", fast.leg_f1, general.leg_f1),
+                ("legs.F2", fast.leg_f2, general.leg_f2),
+                ("sensor.aAlong", fast.sensor_along, general.sensor_along),
+                ("sensor.aAcross", fast.sensor_across, general.sensor_across),
+                ("missile.a", fast.missile_a, general.missile_a),
+                ("motor.thrust", fast.thrust, general.thrust),
+                ("missile.m", fast.missile_m, general.missile_m),
+            ];
+            for (name, a, b) in pairs {
+                assert!(
+                    (a - b).abs() <= 1e-12 * (1.0 + b.abs()),
+                    "set {set}, {name}: {a} vs {b}"
+                );
+            }
+            assert_eq!(
+                (fast.stand_y, fast.sight_w, fast.missile_x, fast.phase),
+                (
+                    general.stand_y,
+                    general.sight_w,
+                    general.missile_x,
+                    general.phase
+                )
+            );
+        }
+    }
+}
+
+#[test]
 fn mass_matrix_symmetric_positive_definite_in_every_phase() {
     let model = Model::new(Params::default()).unwrap();
     let mut rng = Rng::new(2026);

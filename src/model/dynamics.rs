@@ -277,15 +277,10 @@ impl Model {
     /// (tests/physics.rs holds it to the general assembly.)
     pub fn exited_accelerations(&self, x: &State, inp: &Inputs) -> Option<Vector4<f64>> {
         let p = &self.params;
-        let (y, phi, phi_v) = (x[Y_P], x[PHI_P], x[PHI_V]);
-        let (v, w, w_v) = (x[4 + Y_P], x[4 + PHI_P], x[4 + PHI_V]);
+        let (phi, w) = (x[PHI_P], x[4 + PHI_P]);
         let (s, c) = phi.sin_cos();
         let (m_p, m_v, h) = (p.stand_m, p.sight_m, p.sight_h);
-        let s1 = p.legs_k1 * (self.preload.lambda11 + y + p.legs_l1 * phi - inp.y1)
-            + p.legs_c1 * (v + p.legs_l1 * w - inp.v1);
-        let s2 = p.legs_k2 * (self.preload.lambda12 + y - p.legs_l2 * phi - inp.y2)
-            + p.legs_c2 * (v - p.legs_l2 * w - inp.v2);
-        let s3 = p.sight_k * (self.preload.lambda31 + phi_v - phi) + p.sight_c * (w_v - w);
+        let [s1, s2, s3] = self.exited_forces(x, inp);
         let f_y = -(m_p + m_v) * p.g + m_v * h * w * w * c - s1 - s2;
         let f_phi = m_v * p.g * h * s - p.legs_l1 * s1 + p.legs_l2 * s2 + s3;
         let (a, b, d) = (m_p + m_v, -m_v * h * s, p.stand_j + m_v * h * h);
@@ -299,6 +294,21 @@ impl Model {
             -s3 / p.sight_j,
             0.0,
         ))
+    }
+
+    /// The element forces after the exit [eq:exited], positive in tension: S₁ and S₂ of the
+    /// front and rear legs, S₃ of the hinge (the elements of `configuration`, written out).
+    pub fn exited_forces(&self, x: &State, inp: &Inputs) -> [f64; 3] {
+        let p = &self.params;
+        let (y, phi, phi_v) = (x[Y_P], x[PHI_P], x[PHI_V]);
+        let (v, w, w_v) = (x[4 + Y_P], x[4 + PHI_P], x[4 + PHI_V]);
+        [
+            p.legs_k1 * (self.preload.lambda11 + y + p.legs_l1 * phi - inp.y1)
+                + p.legs_c1 * (v + p.legs_l1 * w - inp.v1),
+            p.legs_k2 * (self.preload.lambda12 + y - p.legs_l2 * phi - inp.y2)
+                + p.legs_c2 * (v - p.legs_l2 * w - inp.v2),
+            p.sight_k * (self.preload.lambda31 + phi_v - phi) + p.sight_c * (w_v - w),
+        ]
     }
 
     /// dx/dt for the state x = [q, q̇]. NaN where M is singular, so a solver sees it.

@@ -113,31 +113,69 @@ impl Model {
         inp: &Inputs,
         exit: Option<&ExitValues>,
     ) -> Outputs {
-        let c = self.configuration(t, x, phase, inp);
-        // After the exit the accelerations are in closed form; before it, the assembly solved.
-        let qdd = if phase == Phase::Exited {
-            self.exited_accelerations(x, inp)
-        } else {
-            self.equations_of(&c, x).solve(phase.frozen())
-        }
-        .unwrap_or_else(|| nalgebra::Vector4::repeat(f64::NAN));
-        let (q, qd) = split(x);
-        let leg = |i: usize| -c.elements[i].force(&q, &qd);
-        let exit = exit.copied().unwrap_or_default();
-        let (missile, motor) = if phase == Phase::Exited {
-            // The frozen states are the exit position and speed.
-            (
-                [q[X_R], qd[X_R], exit.accel],
-                MotorState {
+        if phase == Phase::Exited {
+            if let Some(qdd) = self.exited_accelerations(x, inp) {
+                let [s1, s2, _] = self.exited_forces(x, inp);
+                let exit = exit.copied().unwrap_or_default();
+                let motor = MotorState {
                     thrust: exit.thrust,
                     mass: exit.mass,
                     inertia: exit.inertia,
-                },
-            )
+                };
+                return self.assemble(x, &qdd, [-s1, -s2], motor, phase, exit);
+            }
+        }
+        self.outputs_assembled(t, x, phase, inp, exit)
+    }
+
+    /// The outputs from the general assembly of the equations (the route before the exit;
+    /// after it the closed form above gives the same numbers, tests/physics.rs).
+    pub fn outputs_assembled(
+        &self,
+        t: impl Into<Instant>,
+        x: &State,
+        phase: Phase,
+        inp: &Inputs,
+        exit: Option<&ExitValues>,
+    ) -> Outputs {
+        let c = self.configuration(t, x, phase, inp);
+        let qdd = self
+            .equations_of(&c, x)
+            .solve(phase.frozen())
+            .unwrap_or_else(|| nalgebra::Vector4::repeat(f64::NAN));
+        let (q, qd) = split(x);
+        let leg = |i: usize| -c.elements[i].force(&q, &qd);
+        let exit = exit.copied().unwrap_or_default();
+        let motor = if phase == Phase::Exited {
+            MotorState {
+                thrust: exit.thrust,
+                mass: exit.mass,
+                inertia: exit.inertia,
+            }
         } else {
-            ([q[X_R], qd[X_R], qdd[X_R]], c.motor)
+            c.motor
         };
-        let [sensor_along, sensor_across] = self.accelerometer(&q, &qd, &qdd);
+        self.assemble(x, &qdd, [leg(0), leg(1)], motor, phase, exit)
+    }
+
+    /// The outputs from the state, its accelerations, the legs' reactions and the motor.
+    fn assemble(
+        &self,
+        x: &State,
+        qdd: &Vector4<f64>,
+        legs: [f64; 2],
+        motor: MotorState,
+        phase: Phase,
+        exit: ExitValues,
+    ) -> Outputs {
+        let (q, qd) = split(x);
+        let missile = if phase == Phase::Exited {
+            // The frozen states are the exit position and speed.
+            [q[X_R], qd[X_R], exit.accel]
+        } else {
+            [q[X_R], qd[X_R], qdd[X_R]]
+        };
+        let [sensor_along, sensor_across] = self.accelerometer(&q, &qd, qdd);
         Outputs {
             stand_y: q[Y_P],
             stand_v: qd[Y_P],
@@ -154,8 +192,8 @@ impl Model {
             missile_m: motor.mass,
             missile_j: motor.inertia,
             thrust: motor.thrust,
-            leg_f1: leg(0),
-            leg_f2: leg(1),
+            leg_f1: legs[0],
+            leg_f2: legs[1],
             sensor_along,
             sensor_across,
             der_missile_x: if phase == Phase::InTube { qd[X_R] } else { 0.0 },
