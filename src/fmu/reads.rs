@@ -148,9 +148,10 @@ impl Launcher {
             }
         }
         if missing & SUMMARY != 0 {
-            let mut bounds = self.point.bounds;
-            let s = self.with_current(|sim| sim.summary_with(&mut bounds).values())?;
-            self.point.bounds = bounds;
+            let s = match &self.sim {
+                Some(sim) => sim.summary_with(&mut self.point.bounds).values(),
+                None => self.with_current(|sim| sim.summary().values())?,
+            };
             for &i in &SUMMARY_VRS {
                 if let Access::Summary(get) = VARIABLES[i].access {
                     self.point.values[i] = get(&s);

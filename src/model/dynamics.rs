@@ -278,7 +278,7 @@ impl Model {
     pub fn exited_accelerations(&self, x: &State, inp: &Inputs) -> Option<Vector4<f64>> {
         let p = &self.params;
         let (phi, w) = (x[PHI_P], x[4 + PHI_P]);
-        let (s, c) = phi.sin_cos();
+        let (s, c) = super::kinematics::sin_cos(phi);
         let (m_p, m_v, h) = (p.stand_m, p.sight_m, p.sight_h);
         let [s1, s2, s3] = self.exited_forces(x, inp);
         let f_y = -(m_p + m_v) * p.g + m_v * h * w * w * c - s1 - s2;

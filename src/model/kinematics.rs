@@ -20,6 +20,47 @@ pub const X_R: usize = 3;
 pub type Row = RowVector4<f64>;
 pub type Jacobian = Matrix2x4<f64>;
 
+/// 1/n! for n up to 18 (exact factorials: 18! < 2⁵³).
+const fn inverse_factorial(n: u32) -> f64 {
+    let mut f = 1.0;
+    let mut k = 2;
+    while k <= n {
+        f *= k as f64;
+        k += 1;
+    }
+    1.0 / f
+}
+
+/// The Taylor coefficients of sin x / x and cos x in z = x²: (−1)ᵏ/(2k+1)! and (−1)ᵏ/(2k)!.
+const SIN_TERMS: [f64; 9] = taylor(1);
+const COS_TERMS: [f64; 10] = taylor(0);
+
+const fn taylor<const N: usize>(first: u32) -> [f64; N] {
+    let mut c = [0.0; N];
+    let mut k = 0;
+    while k < N {
+        let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+        c[k] = sign * inverse_factorial(2 * k as u32 + first);
+        k += 1;
+    }
+    c
+}
+
+/// (sin x, cos x): by their Taylor series to x¹⁷ and x¹⁸ for |x| ≤ 1/2 (the stand's pitch
+/// in any launch: the terms left out are below 2e-20 of the result there, so it is within an
+/// ulp or two of the library's), by the library beyond. The derivative after the exit takes
+/// the stand's pitch six times a step, where the library's general sincos costs about
+/// three times the series.
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    if x.abs() > 0.5 {
+        return x.sin_cos();
+    }
+    let z = x * x;
+    let s = SIN_TERMS.iter().rev().fold(0.0, |acc, c| acc * z + c);
+    let c = COS_TERMS.iter().rev().fold(0.0, |acc, c| acc * z + c);
+    (x * s, c)
+}
+
 /// The row that selects generalized coordinate `i`.
 pub fn unit_row(i: usize) -> Row {
     let mut r = Row::zeros();
@@ -90,4 +131,28 @@ pub struct Body {
     pub inertia: f64,
     pub com: PointKin,
     pub ang: usize,
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_series_sine_and_cosine_are_the_librarys_to_two_ulps() {
+        // Against the library's sin and cos (an independent implementation), on a fine grid
+        // of the series' range and across its edge.
+        for i in -60_000..=60_000 {
+            let x = i as f64 * 1e-5;
+            let (s, c) = super::sin_cos(x);
+            let ulp = |v: f64| f64::EPSILON * v.abs().max(f64::MIN_POSITIVE);
+            assert!(
+                (s - x.sin()).abs() <= 2.0 * ulp(x.sin()),
+                "sin {x}: {s} vs {}",
+                x.sin()
+            );
+            assert!(
+                (c - x.cos()).abs() <= 2.0 * ulp(x.cos()),
+                "cos {x}: {c} vs {}",
+                x.cos()
+            );
+        }
+    }
 }

@@ -213,7 +213,7 @@ impl Model {
     fn accelerometer(&self, q: &Vector4<f64>, qd: &Vector4<f64>, qdd: &Vector4<f64>) -> [f64; 2] {
         let p = &self.params;
         let (xi, eta) = (p.sensor_along, p.sensor_across);
-        let (s, c) = q[PHI_P].sin_cos();
+        let (s, c) = super::kinematics::sin_cos(q[PHI_P]);
         let (alpha, w2) = (qdd[PHI_P], qd[PHI_P] * qd[PHI_P]);
         let lift = qdd[Y_P] + p.g;
         [
