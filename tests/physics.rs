@@ -20,6 +20,16 @@ fn state(q: [f64; 4], qd: [f64; 4]) -> State {
 
 /// A random state after the exit: coordinates and rates of the launcher, the missile's at
 /// their exit values.
+/// Random ground offsets and rates, as large as a rough site gives.
+fn ground_inputs(rng: &mut Rng) -> Inputs {
+    Inputs {
+        y1: rng.uniform(-0.01, 0.01),
+        y2: rng.uniform(-0.01, 0.01),
+        v1: rng.uniform(-0.1, 0.1),
+        v2: rng.uniform(-0.1, 0.1),
+    }
+}
+
 fn exited_state(rng: &mut Rng) -> ([f64; 4], [f64; 4]) {
     let q = [
         rng.uniform(-0.2, 0.2),
@@ -155,12 +165,7 @@ fn the_closed_form_after_exit_is_the_general_assembly_solved() {
         for _ in 0..50 {
             let (q, qd) = exited_state(&mut rng);
             let x = state(q, qd);
-            let inp = Inputs {
-                y1: rng.uniform(-0.01, 0.01),
-                y2: rng.uniform(-0.01, 0.01),
-                v1: rng.uniform(-0.1, 0.1),
-                v2: rng.uniform(-0.1, 0.1),
-            };
+            let inp = ground_inputs(&mut rng);
             let general = model
                 .equations(1.0, &x, Phase::Exited, &inp)
                 .solve(Phase::Exited.frozen())
@@ -209,12 +214,7 @@ fn the_outputs_after_exit_in_closed_form_are_those_of_the_general_assembly() {
         for _ in 0..50 {
             let (q, qd) = exited_state(&mut rng);
             let x = state(q, qd);
-            let inp = Inputs {
-                y1: rng.uniform(-0.01, 0.01),
-                y2: rng.uniform(-0.01, 0.01),
-                v1: rng.uniform(-0.1, 0.1),
-                v2: rng.uniform(-0.1, 0.1),
-            };
+            let inp = ground_inputs(&mut rng);
             let fast = model.outputs(1.0, &x, Phase::Exited, &inp, Some(&exit));
             let general = model.outputs_assembled(1.0, &x, Phase::Exited, &inp, Some(&exit));
             let pairs = [

@@ -21,6 +21,17 @@ pub struct ExitValues {
     pub sight_w: f64,
 }
 
+impl ExitValues {
+    /// The motor's state as frozen at the exit (thrust, mass and inertia after it).
+    pub fn motor(&self) -> MotorState {
+        MotorState {
+            thrust: self.thrust,
+            mass: self.mass,
+            inertia: self.inertia,
+        }
+    }
+}
+
 /// Every output at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Outputs {
@@ -117,12 +128,7 @@ impl Model {
             if let Some(qdd) = self.exited_accelerations(x, inp) {
                 let [s1, s2, _] = self.exited_forces(x, inp);
                 let exit = exit.copied().unwrap_or_default();
-                let motor = MotorState {
-                    thrust: exit.thrust,
-                    mass: exit.mass,
-                    inertia: exit.inertia,
-                };
-                return self.assemble(x, &qdd, [-s1, -s2], motor, phase, exit);
+                return self.assemble(x, &qdd, [-s1, -s2], exit.motor(), phase, exit);
             }
         }
         self.outputs_assembled(t, x, phase, inp, exit)
@@ -147,11 +153,7 @@ impl Model {
         let leg = |i: usize| -c.elements[i].force(&q, &qd);
         let exit = exit.copied().unwrap_or_default();
         let motor = if phase == Phase::Exited {
-            MotorState {
-                thrust: exit.thrust,
-                mass: exit.mass,
-                inertia: exit.inertia,
-            }
+            exit.motor()
         } else {
             c.motor
         };
