@@ -1,7 +1,9 @@
 //! The summary outputs read at a communication point inside a solver step: the route that
-//! settles quantities by their bounds over the step (`Simulator::summary_with`) gives the
-//! records the full pass over the dense output gives (`Simulator::summary`), bit for bit, at
-//! every point of launches in several parameter corners and under ground inputs.
+//! settles quantities by their bounds over the step and takes the others in on their
+//! polynomials (`Simulator::summary_with`) gives the records of the pass over the dense
+//! output through the state (`Simulator::summary`) to rounding: peaks to 1e-12 of their size,
+//! their times and the settling times to 1e-9 s, at every point of launches in several
+//! parameter corners and under ground inputs.
 
 use shorad_launch::model::{Inputs, Params};
 use shorad_launch::simulation::{Simulator, StepBounds};
@@ -10,15 +12,31 @@ fn compare(params: Params, inputs: Inputs, rtol: f64) -> usize {
     let mut sim = Simulator::new(params, rtol, 0.0).expect("a valid launcher");
     sim.set_inputs(inputs);
     let mut bounds = StepBounds::default();
-    let mut points = 0;
+    let (mut points, mut worst) = (0, 0.0f64);
     for k in 1..=3000 {
         let t = k as f64 * 1e-3;
         sim.advance_to(t).expect("the launch integrates");
         let exact = sim.summary();
         let fast = sim.summary_with(&mut bounds);
-        assert_eq!(fast, exact, "t = {t}");
+        assert_eq!(fast.until, exact.until, "t = {t}");
+        for (k, (a, b)) in fast.records.iter().zip(&exact.records).enumerate() {
+            assert!(
+                (a.peak - b.peak).abs() <= 1e-12 * (1.0 + b.peak.abs()),
+                "t = {t}, quantity {k}: peak {} vs {}",
+                a.peak,
+                b.peak
+            );
+            assert!(
+                (a.time - b.time).abs() <= 1e-9 && (a.last_above - b.last_above).abs() <= 1e-9,
+                "t = {t}, quantity {k}: times {:?} vs {:?}",
+                (a.time, a.last_above),
+                (b.time, b.last_above)
+            );
+            worst = worst.max((a.peak - b.peak).abs() / (1.0 + b.peak.abs()));
+        }
         points += 1;
     }
+    println!("rtol {rtol}: worst relative difference of a peak {worst:.1e}");
     points
 }
 

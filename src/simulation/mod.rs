@@ -162,8 +162,10 @@ impl Simulator {
     }
 
     /// The same, where `bounds` holds (or is given) the bounds of the watched quantities
-    /// over the last step: a quantity they settle costs a comparison or two, and only the
-    /// others are taken in on the dense output. For reads at many points inside one step.
+    /// over the last step and their polynomials along it: a quantity the bounds settle costs a
+    /// comparison or two, and the others are taken in on their polynomials (the same dense
+    /// output, evaluated there rather than through the state: the records agree with
+    /// `summary()` to rounding). For reads at many points inside one step.
     pub fn summary_with(&self, bounds: &mut StepBounds) -> Summary {
         let mut summary = self.summary;
         let (t0, t1) = self.solver.last_step();
@@ -175,7 +177,16 @@ impl Simulator {
             let open = summary.settle_by_bounds(bounds, self.t);
             if open.contains(&true) {
                 summary.until = self.summary.until;
-                self.watch(&mut summary, self.t, &open);
+                let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
+                let mut exact = |t: f64, y: &State| seg.rhs(t, y);
+                summary.stretch_along(
+                    &self.watched,
+                    &self.solver,
+                    bounds,
+                    self.t,
+                    &mut exact,
+                    &open,
+                );
             }
             return summary;
         }

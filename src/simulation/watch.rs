@@ -163,6 +163,29 @@ impl Summary {
         open
     }
 
+    /// Takes in the stretch from `until` to `t` inside a step of the quantities in `which`, on
+    /// their polynomials along the step (`bounds.along`): the ends are the polynomials'
+    /// values and slopes there (for reads inside a step, which need no state or rate there).
+    pub fn stretch_along(
+        &mut self,
+        f: &Functionals,
+        dense: &dyn Dense<STATES>,
+        bounds: &StepBounds,
+        t: f64,
+        exact: &mut dyn FnMut(f64, &State) -> State,
+        which: &[bool; WATCHED],
+    ) {
+        let from = self.until;
+        for (k, w) in Watched::ALL.iter().enumerate() {
+            if which[k] {
+                let a = &bounds.along[k];
+                let ends = [from, t].map(|t| (t, a.value(t), a.slope(t)));
+                self.records[k].step(&f[k], w.measure(), ends, dense, exact);
+            }
+        }
+        self.until = t;
+    }
+
     /// Whether the records are possible ones: each valid up to `until`, which lies within
     /// ±`bound`.
     pub fn is_valid(&self, bound: f64) -> bool {

@@ -252,7 +252,7 @@ impl Record {
     /// dense output, on which the quantity is made (from the state's components) if an
     /// extremum or a crossing is to be located. `exact` gives y' at an interior point from
     /// the equations, for a quantity that uses y' and may set a new peak there.
-    #[inline]
+    #[inline(always)] // the quick path, inside the watch's loop over the quantities
     pub fn step<const N: usize>(
         &mut self,
         w: &Linear<N>,
