@@ -18,7 +18,7 @@ use crate::model::{
 use crate::solver::extrema::Point;
 use crate::solver::{Direction, EventFunctions, OdeSystem, SolverError, Stats, Tolerances, Tsit5};
 pub use watch::StepBounds;
-use watch::{functionals, Functionals, Summary, WATCHED};
+use watch::{functionals, Functionals, Summary};
 
 /// The most solver steps one `advance_to` may take (a bound on its loop: at the default step
 /// cap a default launch needs a few hundred per simulated second).
@@ -157,7 +157,7 @@ impl Simulator {
     /// solver step at a time, so that stepping without reading costs one stretch per step).
     pub fn summary(&self) -> Summary {
         let mut summary = self.summary;
-        self.watch(&mut summary, self.t, &[true; WATCHED]);
+        self.watch(&mut summary, self.t);
         summary
     }
 
@@ -190,20 +190,19 @@ impl Simulator {
             }
             return summary;
         }
-        self.watch(&mut summary, self.t, &[true; WATCHED]);
+        self.watch(&mut summary, self.t);
         summary
     }
 
     /// Brings the records up to the end of the solver's point (before it steps on).
     fn watch_to(&mut self, t: f64) {
         let mut summary = self.summary;
-        self.watch(&mut summary, t, &[true; WATCHED]);
+        self.watch(&mut summary, t);
         self.summary = summary;
     }
 
-    /// Brings the records of the quantities in `which` up to `t`, inside the solver's last
-    /// step, from its dense output (and `summary.until` to `t`).
-    fn watch(&self, summary: &mut Summary, t: f64, which: &[bool; WATCHED]) {
+    /// Brings `summary` up to `t`, inside the solver's last step, from its dense output.
+    fn watch(&self, summary: &mut Summary, t: f64) {
         let from = summary.until;
         let (t0, t1) = self.solver.last_step();
         if !(t > from && from >= t0 && t <= t1.max(self.solver.t())) {
@@ -237,7 +236,6 @@ impl Simulator {
                 (t, &end[0], &end[1], &end[2]),
             ],
             &mut exact,
-            which,
         );
     }
 

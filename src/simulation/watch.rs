@@ -111,19 +111,14 @@ impl Summary {
     /// both ends, y' the one to count there (the equations' where known: at the step's ends
     /// and at an event, the left limit); `exact` evaluates the state's rate from the
     /// equations.
-    /// Only the quantities in `which` are taken in (the others are known to stay as they are).
     pub fn stretch(
         &mut self,
         f: &Functionals,
         dense: &dyn Dense<STATES>,
         ends: [(f64, &State, &State, &State); 2],
         exact: &mut dyn FnMut(f64, &State) -> State,
-        which: &[bool; WATCHED],
     ) {
         for (k, w) in Watched::ALL.iter().enumerate() {
-            if !which[k] {
-                continue;
-            }
             let [a, b] = ends.map(|(t, x, dx, ddx)| {
                 let (v, s) = f[k].value_slope(x, dx, ddx);
                 (t, v, s)
@@ -137,8 +132,9 @@ impl Summary {
     /// quantities whose records the bounds settle: below 0.99 of its peak throughout, a
     /// quantity neither sets a peak nor (a uses-rate one) calls for the exact rate; inside
     /// the band throughout, its settling time stays; outside it throughout, the settling time
-    /// is the stretch's end. These are the records the full stretch would give. Returns the
-    /// quantities the bounds leave open (to be taken in by `stretch`).
+    /// (or, with its value at the end at or above the band, whatever the turns) is the
+    /// stretch's end. These are the records the stretch would give. Returns the quantities the
+    /// bounds leave open (to be taken in by `stretch_along`).
     pub fn settle_by_bounds(&mut self, bounds: &StepBounds, t: f64) -> [bool; WATCHED] {
         // Margins for the rounding of the dense output where the stretch evaluates it.
         const MARGIN: f64 = 1e-9;
