@@ -52,13 +52,17 @@ impl Launcher {
     fn with_current<R>(&self, f: impl FnOnce(&Simulator) -> R) -> Result<R, String> {
         match &self.sim {
             Some(sim) => Ok(f(sim)),
-            None => {
-                let mut sim = Simulator::new(self.params, DEFAULT_TOLERANCE, 0.0)
-                    .map_err(|e| e.to_string())?;
-                sim.set_inputs(self.inputs);
-                Ok(f(&sim))
-            }
+            None => Ok(f(&self.setup_simulator()?)),
         }
+    }
+
+    /// The simulation the parameters and inputs as set would start (before initialization
+    /// ends: its static equilibrium).
+    fn setup_simulator(&self) -> Result<Simulator, String> {
+        let mut sim =
+            Simulator::new(self.params, DEFAULT_TOLERANCE, 0.0).map_err(|e| e.to_string())?;
+        sim.set_inputs(self.inputs);
+        Ok(sim)
     }
 
     fn var(vr: u32) -> Result<&'static variables::Variable, String> {

@@ -7,7 +7,7 @@
 use super::variables::{Access, STATE_OF, VARIABLES};
 use super::Launcher;
 use crate::model::{Outputs, State};
-use crate::simulation::{Simulator, StepBounds};
+use crate::simulation::StepBounds;
 
 /// The part of a point's values a Float64 variable belongs to (a bit of a mask).
 const SETUP: u8 = 1;
@@ -134,45 +134,51 @@ impl Launcher {
                 };
             }
         }
+        if missing & SETUP == missing {
+            self.point.made |= missing;
+            return Ok(());
+        }
+        // The live simulation, or before initialization ends the one the settings would
+        // start (built once for every part it makes).
+        let built;
+        let sim = match &self.sim {
+            Some(sim) => sim,
+            None => {
+                built = self.setup_simulator()?;
+                &built
+            }
+        };
+        let point = &mut self.point;
         if missing & (STATE | OUTPUTS) != 0 {
-            let x = self.state()?;
+            let x = if point.made & STATE != 0 {
+                State::from_fn(|i, _| point.values[STATE_VR[i]])
+            } else {
+                let x = sim.state();
+                for (i, vr) in STATE_VR.iter().enumerate() {
+                    point.values[*vr] = x[i];
+                }
+                x
+            };
             if missing & OUTPUTS != 0 {
-                let inputs = self.inputs;
-                let o = self.with_current(|sim| sim.outputs_with(&x, &inputs))?;
+                let o = sim.outputs_with(&x, &self.inputs);
                 for &i in &OUTPUT_VRS {
                     if let Access::Real(get) = VARIABLES[i].access {
-                        self.point.values[i] = get(&o);
+                        point.values[i] = get(&o);
                     }
                 }
-                self.point.outputs = Some(o);
+                point.outputs = Some(o);
             }
         }
         if missing & SUMMARY != 0 {
-            let s = match &self.sim {
-                Some(sim) => sim.summary_with(&mut self.point.bounds).values(),
-                None => self.with_current(|sim| sim.summary().values())?,
-            };
+            let s = sim.summary_with(&mut point.bounds).values();
             for &i in &SUMMARY_VRS {
                 if let Access::Summary(get) = VARIABLES[i].access {
-                    self.point.values[i] = get(&s);
+                    point.values[i] = get(&s);
                 }
             }
         }
-        self.point.made |= missing;
+        point.made |= missing;
         Ok(())
-    }
-
-    /// The state now, into the table's state variables if not there yet.
-    fn state(&mut self) -> Result<State, String> {
-        if self.point.made & STATE != 0 {
-            return Ok(State::from_fn(|i, _| self.point.values[STATE_VR[i]]));
-        }
-        let x = self.with_current(Simulator::state)?;
-        for (i, vr) in STATE_VR.iter().enumerate() {
-            self.point.values[*vr] = x[i];
-        }
-        self.point.made |= STATE;
-        Ok(x)
     }
 }
 
