@@ -177,10 +177,6 @@ impl Along {
     pub fn slope(&self, t: f64) -> f64 {
         self.poly.slope((t - self.t0) / self.h) / self.h
     }
-    /// f''(t).
-    pub fn curvature(&self, t: f64) -> f64 {
-        self.poly.derivative().slope((t - self.t0) / self.h) / (self.h * self.h)
-    }
 }
 
 /// The dense output of a step: t ↦ (y, y', y''), and the state's components along it as
