@@ -43,9 +43,20 @@ pub struct CoSimOptions {
 /// Refuses non-finite numbers produced by the model: the call is discarded (the importer may
 /// retry, e.g. with a smaller step) instead of returning OK with them.
 pub(crate) fn finite(what: &str, values: &[f64]) -> Result<()> {
-    // v - v is 0 for a finite v and NaN otherwise: one subtraction and one addition a value.
+    // v - v is 0 for a finite v and NaN otherwise: one subtraction and one addition a value,
+    // in four independent sums (which the compiler keeps in vector registers).
     #[allow(clippy::eq_op)] // the point: NaN for inf and NaN, 0 for every finite number
-    let probe: f64 = values.iter().map(|v| v - v).sum();
+    let probe = {
+        let mut sums = [0.0; 4];
+        let chunks = values.chunks_exact(4);
+        let rest: f64 = chunks.remainder().iter().map(|v| v - v).sum();
+        for c in chunks {
+            for (s, v) in sums.iter_mut().zip(c) {
+                *s += v - v;
+            }
+        }
+        sums.iter().sum::<f64>() + rest
+    };
     if probe == 0.0 {
         return Ok(());
     }

@@ -5,7 +5,7 @@
 
 use std::fmt;
 
-use crate::variable::Variable;
+use crate::variable::{VarKind, Variable};
 
 /// The experiment set up by the importer (fmi2SetupExperiment, fmi3EnterInitializationMode).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -233,12 +233,18 @@ pub trait Model: Clone + 'static {
     fn new() -> Self;
 
     fn get_float64(&mut self, vr: u32) -> FmiResult<f64>;
-    /// The values of several Float64 variables of the table at once (each reference has
-    /// been checked to be one); a model that makes what its outputs need in parts can make
-    /// each part once here. By default, `get_float64` of each.
+    /// The values of several variables at once, the references not yet checked: the model
+    /// refuses (with an error of its own) a call with any reference that is not one of its
+    /// Float64 variables, and the layer then names the first such reference and what it is.
+    /// A model that makes what its outputs need in parts can make each part once here, and
+    /// check each reference in the same pass. By default, each reference is checked against
+    /// the table and read with `get_float64`.
     fn get_float64s(&mut self, vrs: &[u32], values: &mut [f64]) -> FmiResult<()> {
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-            *out = self.get_float64(*vr)?;
+            match Self::variables().get(*vr as usize) {
+                Some(v) if v.kind == VarKind::Float64 => *out = self.get_float64(*vr)?,
+                _ => return Err(format!("value reference {vr} is not a Float64").into()),
+            }
         }
         Ok(())
     }

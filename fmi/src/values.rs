@@ -67,11 +67,14 @@ impl<M: Model> Instance<M> {
 
     pub fn get_float64(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<()> {
         if !self.rules.extra_variables {
-            // Every reference is one of the table's: checked first, then read in one go.
-            for vr in vrs {
-                self.check_kind(*vr, VarKind::Float64)?;
+            // Every reference is one of the table's: read in one go, each checked by the
+            // model on the way; a refusal is explained here.
+            if let Err(e) = self.model.get_float64s(vrs, values) {
+                for vr in vrs {
+                    self.check_kind(*vr, VarKind::Float64)?;
+                }
+                return Err(e);
             }
-            self.model.get_float64s(vrs, values)?;
             return finite("value", values);
         }
         let time = self.time_reference();

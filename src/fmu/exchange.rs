@@ -134,7 +134,7 @@ fn jacobian_product(
         match v.access {
             Access::Real(get) => getters.push(get),
             // A summary output depends on no state or input directly.
-            Access::Summary(_) => getters.push(|_| 0.0),
+            Access::Summary(..) => getters.push(|_| 0.0),
             _ => return Err(format!("unknown {} ({vr}) is no Real output", v.name)),
         }
     }

@@ -7,6 +7,7 @@
 use super::variables::{Access, STATE_OF, VARIABLES};
 use super::Launcher;
 use crate::model::{Outputs, State};
+use crate::simulation::watch::Summary;
 use crate::simulation::StepBounds;
 
 /// The part of a point's values a Float64 variable belongs to (a bit of a mask).
@@ -26,7 +27,7 @@ static PART: [u8; COUNT] = {
             Access::Param(..) | Access::Input(..) => SETUP,
             Access::Real(_) if STATE_OF[i].is_some() => STATE,
             Access::Real(_) => OUTPUTS,
-            Access::Summary(_) => SUMMARY,
+            Access::Summary(..) => SUMMARY,
             Access::Integer(_) => 0,
         };
         i += 1;
@@ -62,7 +63,19 @@ const fn members<const N: usize>(part: u8) -> [usize; N] {
 
 static SETUP_VRS: [usize; count(SETUP)] = members(SETUP);
 static OUTPUT_VRS: [usize; count(OUTPUTS)] = members(OUTPUTS);
-static SUMMARY_VRS: [usize; count(SUMMARY)] = members(SUMMARY);
+/// Each summary output's value reference and its place among the summary's figures.
+static SUMMARY_SLOTS: [(usize, usize); count(SUMMARY)] = {
+    let vrs: [usize; count(SUMMARY)] = members(SUMMARY);
+    let mut slots = [(0, 0); count(SUMMARY)];
+    let mut k = 0;
+    while k < vrs.len() {
+        if let Access::Summary(w, figure) = VARIABLES[vrs[k]].access {
+            slots[k] = (vrs[k], Summary::slot(w, figure));
+        }
+        k += 1;
+    }
+    slots
+};
 
 /// What was made for the current point.
 #[derive(Clone, Debug)]
@@ -97,20 +110,29 @@ impl Point {
 }
 
 impl Launcher {
-    /// The Float64 values of `vrs`, each a Float64 variable of the table.
+    /// The Float64 values of `vrs`, each checked to be a Float64 variable of the table on the
+    /// way (one pass: a part not yet made is made where it is first needed).
     pub(super) fn read(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
-        let mut need = 0;
-        for vr in vrs {
-            need |= PART.get(*vr as usize).copied().unwrap_or(0);
-        }
-        self.make(need)?;
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-            match self.point.values.get(*vr as usize) {
-                Some(v) if PART[*vr as usize] != 0 => *out = *v,
-                _ => return Err(format!("value reference {vr} is not a Float64")),
-            }
+            let i = *vr as usize;
+            *out = match PART.get(i) {
+                Some(&part) if self.point.made & part != 0 => self.point.values[i],
+                _ => self.read_one(*vr)?,
+            };
         }
         Ok(())
+    }
+
+    /// The value of `vr` whose part is not made yet (or which is not a Float64 variable).
+    #[cold]
+    fn read_one(&mut self, vr: u32) -> Result<f64, String> {
+        match PART.get(vr as usize) {
+            Some(&part) if part != 0 => {
+                self.make(part)?;
+                Ok(self.point.values[vr as usize])
+            }
+            _ => Err(format!("value reference {vr} is not a Float64")),
+        }
     }
 
     /// The outputs now (for the Int32 outputs).
@@ -170,11 +192,9 @@ impl Launcher {
             }
         }
         if missing & SUMMARY != 0 {
-            let s = sim.summary_with(&mut point.bounds).values();
-            for &i in &SUMMARY_VRS {
-                if let Access::Summary(get) = VARIABLES[i].access {
-                    point.values[i] = get(&s);
-                }
+            let figures = sim.summary_with(&mut point.bounds).figures();
+            for &(vr, slot) in &SUMMARY_SLOTS {
+                point.values[vr] = figures[slot];
             }
         }
         point.made |= missing;

@@ -6,9 +6,9 @@
 
 use fmi::{Causality, VarKind, Variability};
 
-use crate::model::outputs::SummaryValues;
 use crate::model::{Inputs, Outputs, ParamSpec, Params, PARAMS, STATE_SCALES};
 use crate::simulation::watch::Watched as W;
+use crate::solver::extrema::Figure::{self, Peak, PeakTime, Settle};
 
 /// How a variable's value is reached.
 #[derive(Clone, Copy, Debug)]
@@ -16,8 +16,9 @@ pub enum Access {
     Param(fn(&Params) -> f64, fn(&mut Params, f64)),
     Input(fn(&Inputs) -> f64, fn(&mut Inputs, f64)),
     Real(fn(&Outputs) -> f64),
-    /// A summary output [eq:summary-outputs]: made only when one is read.
-    Summary(fn(&SummaryValues) -> f64),
+    /// A summary output [eq:summary-outputs]: a figure of a watched quantity's record, made
+    /// only when one is read.
+    Summary(W, Figure),
     Integer(fn(&Outputs) -> i32),
 }
 
@@ -138,14 +139,15 @@ const fn event(
 const fn watch(
     name: &'static str,
     unit: &'static str,
-    get: fn(&SummaryValues) -> f64,
+    quantity: W,
+    figure: Figure,
     desc: &'static str,
 ) -> Variable {
     row(
         Causality::Output,
         Variability::Continuous,
         unit,
-        Access::Summary(get),
+        Access::Summary(quantity, figure),
         name,
         desc,
     )
@@ -207,29 +209,29 @@ const OUTPUTS: &[Variable] = &[
     local("der(missile.v)", "m/s2", |o| o.der_missile_v, "time derivative of the state missile.v (zero while held and after exit)").on(ALL).der("missile.v"),
     out("sensor.aAlong",  "m/s2", |o| o.sensor_along,  "virtual accelerometer at (sensor.along, sensor.across) on the stand: specific force along the stand's x axis, zeroed at rest").on(ALL),
     out("sensor.aAcross", "m/s2", |o| o.sensor_across, "virtual accelerometer: specific force along the stand's up axis, zeroed at rest").on(ALL),
-    watch("stand.yMax", "m", |s| s[W::StandY as usize][0], "largest |stand.y| so far, on the continuous trajectory"),
-    watch("stand.yMaxTime", "s", |s| s[W::StandY as usize][1], "first time stand.yMax was reached"),
-    watch("stand.phiMax", "rad", |s| s[W::StandPhi as usize][0], "largest |stand.phi| so far, on the continuous trajectory"),
-    watch("stand.phiMaxTime", "s", |s| s[W::StandPhi as usize][1], "first time stand.phiMax was reached"),
-    watch("stand.wMax", "rad/s", |s| s[W::StandW as usize][0], "largest |stand.w| so far, on the continuous trajectory"),
-    watch("stand.wMaxTime", "s", |s| s[W::StandW as usize][1], "first time stand.wMax was reached"),
-    watch("stand.alphaMax", "rad/s2", |s| s[W::StandAlpha as usize][0], "largest |stand.alpha| so far, on the continuous trajectory"),
-    watch("stand.alphaMaxTime", "s", |s| s[W::StandAlpha as usize][1], "first time stand.alphaMax was reached"),
-    watch("stand.aMax", "m/s2", |s| s[W::StandA as usize][0], "largest |stand.a| so far, on the continuous trajectory"),
-    watch("stand.aMaxTime", "s", |s| s[W::StandA as usize][1], "first time stand.aMax was reached"),
-    watch("sight.phiMax", "rad", |s| s[W::SightPhi as usize][0], "largest |sight.phi| so far, on the continuous trajectory"),
-    watch("sight.phiMaxTime", "s", |s| s[W::SightPhi as usize][1], "first time sight.phiMax was reached"),
-    watch("sight.wMax", "rad/s", |s| s[W::SightW as usize][0], "largest |sight.w| so far, on the continuous trajectory"),
-    watch("sight.wMaxTime", "s", |s| s[W::SightW as usize][1], "first time sight.wMax was reached"),
-    watch("sight.alphaMax", "rad/s2", |s| s[W::SightAlpha as usize][0], "largest |sight.alpha| so far, on the continuous trajectory"),
-    watch("sight.alphaMaxTime", "s", |s| s[W::SightAlpha as usize][1], "first time sight.alphaMax was reached"),
-    watch("legs.F1Max", "N", |s| s[W::LegF1 as usize][0], "largest legs.F1 so far (the front leg's peak load), on the continuous trajectory"),
-    watch("legs.F1MaxTime", "s", |s| s[W::LegF1 as usize][1], "first time legs.F1Max was reached"),
-    watch("legs.F2Max", "N", |s| s[W::LegF2 as usize][0], "largest legs.F2 so far (the rear leg's peak load), on the continuous trajectory"),
-    watch("legs.F2MaxTime", "s", |s| s[W::LegF2 as usize][1], "first time legs.F2Max was reached"),
-    watch("stand.phiSettle", "s", |s| s[W::StandPhi as usize][2], "5 % settling time of stand.phi: the last time |stand.phi| was at or above 5 % of its peak (the current time while it still is)"),
-    watch("sight.phiSettle", "s", |s| s[W::SightPhi as usize][2], "5 % settling time of sight.phi: the last time |sight.phi| was at or above 5 % of its peak (the current time while it still is)"),
-    watch("stand.aSettle", "s", |s| s[W::StandA as usize][2], "5 % settling time of stand.a: the last time |stand.a| was at or above 5 % of its peak (the current time while it still is)"),
+    watch("stand.yMax", "m", W::StandY, Peak, "largest |stand.y| so far, on the continuous trajectory"),
+    watch("stand.yMaxTime", "s", W::StandY, PeakTime, "first time stand.yMax was reached"),
+    watch("stand.phiMax", "rad", W::StandPhi, Peak, "largest |stand.phi| so far, on the continuous trajectory"),
+    watch("stand.phiMaxTime", "s", W::StandPhi, PeakTime, "first time stand.phiMax was reached"),
+    watch("stand.wMax", "rad/s", W::StandW, Peak, "largest |stand.w| so far, on the continuous trajectory"),
+    watch("stand.wMaxTime", "s", W::StandW, PeakTime, "first time stand.wMax was reached"),
+    watch("stand.alphaMax", "rad/s2", W::StandAlpha, Peak, "largest |stand.alpha| so far, on the continuous trajectory"),
+    watch("stand.alphaMaxTime", "s", W::StandAlpha, PeakTime, "first time stand.alphaMax was reached"),
+    watch("stand.aMax", "m/s2", W::StandA, Peak, "largest |stand.a| so far, on the continuous trajectory"),
+    watch("stand.aMaxTime", "s", W::StandA, PeakTime, "first time stand.aMax was reached"),
+    watch("sight.phiMax", "rad", W::SightPhi, Peak, "largest |sight.phi| so far, on the continuous trajectory"),
+    watch("sight.phiMaxTime", "s", W::SightPhi, PeakTime, "first time sight.phiMax was reached"),
+    watch("sight.wMax", "rad/s", W::SightW, Peak, "largest |sight.w| so far, on the continuous trajectory"),
+    watch("sight.wMaxTime", "s", W::SightW, PeakTime, "first time sight.wMax was reached"),
+    watch("sight.alphaMax", "rad/s2", W::SightAlpha, Peak, "largest |sight.alpha| so far, on the continuous trajectory"),
+    watch("sight.alphaMaxTime", "s", W::SightAlpha, PeakTime, "first time sight.alphaMax was reached"),
+    watch("legs.F1Max", "N", W::LegF1, Peak, "largest legs.F1 so far (the front leg's peak load), on the continuous trajectory"),
+    watch("legs.F1MaxTime", "s", W::LegF1, PeakTime, "first time legs.F1Max was reached"),
+    watch("legs.F2Max", "N", W::LegF2, Peak, "largest legs.F2 so far (the rear leg's peak load), on the continuous trajectory"),
+    watch("legs.F2MaxTime", "s", W::LegF2, PeakTime, "first time legs.F2Max was reached"),
+    watch("stand.phiSettle", "s", W::StandPhi, Settle, "5 % settling time of stand.phi: the last time |stand.phi| was at or above 5 % of its peak (the current time while it still is)"),
+    watch("sight.phiSettle", "s", W::SightPhi, Settle, "5 % settling time of sight.phi: the last time |sight.phi| was at or above 5 % of its peak (the current time while it still is)"),
+    watch("stand.aSettle", "s", W::StandA, Settle, "5 % settling time of stand.a: the last time |stand.a| was at or above 5 % of its peak (the current time while it still is)"),
 ];
 
 const fn parameter(p: &ParamSpec) -> Variable {
@@ -296,7 +298,7 @@ pub fn real_outputs() -> impl Iterator<Item = (u32, &'static Variable)> {
 /// [eq:summary-outputs] (peaks, their times, settling times), in table order.
 pub fn summary_outputs() -> impl Iterator<Item = (u32, &'static Variable)> {
     real_outputs().filter(|(_, v)| {
-        v.variability == Variability::Discrete || matches!(v.access, Access::Summary(_))
+        v.variability == Variability::Discrete || matches!(v.access, Access::Summary(..))
     })
 }
 

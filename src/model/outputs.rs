@@ -65,10 +65,6 @@ pub struct Outputs {
     pub exit: ExitValues,
 }
 
-/// The summary outputs [eq:summary-outputs]: for each watched quantity, its peak, the first
-/// time of the peak, and its 5 % settling time.
-pub type SummaryValues = [[f64; 3]; SUMMARY_QUANTITIES];
-
 /// How many quantities the summary outputs watch.
 pub const SUMMARY_QUANTITIES: usize = 10;
 

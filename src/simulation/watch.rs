@@ -6,7 +6,7 @@
 use crate::model::kinematics::{PHI_P, PHI_V, Y_P};
 use crate::model::{Inputs, Model, State, STATES};
 use crate::solver::extrema::{
-    Along, Components, Dense, Linear, Measure, Point, Record, SETTLING_SHARE,
+    Along, Components, Dense, Figure, Linear, Measure, Point, Record, SETTLING_SHARE,
 };
 
 /// The watched quantities, in the order of the summary table.
@@ -94,9 +94,23 @@ impl Summary {
         &self.records[w as usize]
     }
 
-    /// Peak, time of the peak and settling time of each quantity, as the outputs carry them.
-    pub fn values(&self) -> [[f64; 3]; WATCHED] {
-        self.records.map(|r| [r.peak, r.time, r.last_above])
+    /// Every figure of every record, at the places [`Summary::slot`] gives.
+    pub fn figures(&self) -> [f64; 3 * WATCHED] {
+        let mut out = [0.0; 3 * WATCHED];
+        for (k, r) in self.records.iter().enumerate() {
+            out[3 * k..3 * k + 3].copy_from_slice(&[r.peak, r.time, r.last_above]);
+        }
+        out
+    }
+
+    /// The place of `figure` of quantity `w` among [`Summary::figures`].
+    pub const fn slot(w: Watched, figure: Figure) -> usize {
+        3 * w as usize
+            + match figure {
+                Figure::Peak => 0,
+                Figure::PeakTime => 1,
+                Figure::Settle => 2,
+            }
     }
 
     /// Takes in one point (an event's limit, a completed Model Exchange step).

@@ -146,6 +146,17 @@ pub struct Record {
     pub last_above: f64,
 }
 
+/// The figures of a record, as outputs carry them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Figure {
+    /// The peak.
+    Peak,
+    /// The first time of the peak.
+    PeakTime,
+    /// The settling time.
+    Settle,
+}
+
 /// The share of the peak that defines the settling time (5 %).
 pub const SETTLING_SHARE: f64 = 0.05;
 
