@@ -236,7 +236,7 @@ impl<M: Model> Instance<M> {
 
     /// The checks of a Co-Simulation step from `t` by `h`: finite, from where the last step
     /// ended, not past the stop time. Returns the end time.
-    #[inline]
+    #[inline(always)] // on the path of every step
     pub fn step_end(&self, t: f64, h: f64) -> Result<f64> {
         if !t.is_finite() {
             return Err(format!("currentCommunicationPoint {t} is not finite").into());

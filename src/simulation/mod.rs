@@ -104,6 +104,8 @@ pub struct Simulator {
     /// quantities under the present inputs.
     summary: Summary,
     watched: Functionals,
+    /// The components whose y'' the watched quantities need ([`watch::curved`]).
+    curved: [bool; STATES],
 }
 
 impl Simulator {
@@ -148,6 +150,7 @@ impl Simulator {
             keep_step: false,
             piece,
             summary,
+            curved: watch::curved(&watched),
             watched,
         })
     }
@@ -213,7 +216,7 @@ impl Simulator {
         // interpolant's.
         let (ts, ys, dys) = self.solver.step_start();
         let start = if from == ts {
-            [*ys, dys, self.solver.curvature(ts)]
+            [*ys, dys, self.solver.curvature(ts, &self.curved)]
         } else {
             self.solver.interpolate_jet(from)
         };
@@ -221,7 +224,7 @@ impl Simulator {
             [
                 *self.solver.y(),
                 *self.solver.derivative(),
-                self.solver.curvature(t),
+                self.solver.curvature(t, &self.curved),
             ]
         } else {
             self.solver.interpolate_jet(t)
@@ -316,6 +319,7 @@ impl Simulator {
         if inputs != self.inputs {
             self.inputs = inputs;
             self.watched = functionals(&self.model, &inputs);
+            self.curved = watch::curved(&self.watched);
             self.restart_here();
             // The dynamics are unchanged but for the forcing: keep the step size.
             self.keep_step = true;
@@ -439,6 +443,7 @@ impl Simulator {
     /// the way, before handling it (the state is its left limit; `settle` handles it, and so
     /// does the next advance). `on_step` is told the time reached after every accepted step
     /// and may ask to stop early at a time between the current time and that one.
+    #[inline]
     pub fn advance(
         &mut self,
         t_out: f64,

@@ -70,6 +70,16 @@ pub fn functionals(model: &Model, inputs: &Inputs) -> Functionals {
     })
 }
 
+/// The components of the state whose second derivative the quantities' slopes need (those
+/// of y' they use).
+pub fn curved(f: &Functionals) -> [bool; STATES] {
+    let mut out = [false; STATES];
+    for k in f.iter().flat_map(|w| w.rates()) {
+        out[k] = true;
+    }
+    out
+}
+
 /// The records of every watched quantity, and the time up to which they hold.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Summary {

@@ -91,11 +91,16 @@ impl<const N: usize> Linear<N> {
         match self.shape {
             Shape::State(k) => (y[k], dy[k]),
             Shape::Rate(k) => (dy[k], ddy[k]),
+            Shape::General if self.nb == 0 => (self.c + self.a.dot(y), self.a.dot(dy)),
             Shape::General => (
                 self.c + self.a.dot(y) + self.b.dot(dy),
                 self.a.dot(dy) + self.b.dot(ddy),
             ),
         }
+    }
+    /// The components of y' the quantity uses (those whose y'' its slope needs).
+    pub fn rates(&self) -> impl Iterator<Item = usize> + '_ {
+        self.nonzero[..self.nb].iter().map(|p| p.1)
     }
     pub fn uses_rate(&self) -> bool {
         self.nb > 0

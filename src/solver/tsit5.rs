@@ -530,10 +530,12 @@ impl<const N: usize> Tsit5<N> {
         out
     }
 
-    /// y''(t) of the last step's dense output (zero after a restart, where there is none).
-    pub fn curvature(&self, t: f64) -> SVector<f64, N> {
+    /// y''(t) of the last step's dense output in the components `only` marks (the others,
+    /// and all after a restart, where there is no dense output, are zero).
+    pub fn curvature(&self, t: f64, only: &[bool; N]) -> SVector<f64, N> {
+        let mut out = SVector::zeros();
         if self.h_prev == 0.0 {
-            return SVector::zeros();
+            return out;
         }
         let h = self.h_prev;
         let inside;
@@ -545,10 +547,10 @@ impl<const N: usize> Tsit5<N> {
             inside = dense_weights(Jet((t - self.t_prev) / h, 1.0, 0.0)).map(|w| w.2);
             &inside
         };
+        let w = w.map(|w| w / (h * h));
         let d = &self.dense;
-        let mut out = SVector::zeros();
-        for (i, w) in w.iter().enumerate() {
-            out += (w / (h * h)) * d[i + 1];
+        for k in (0..N).filter(|k| only[*k]) {
+            out[k] = w.iter().enumerate().map(|(i, w)| w * d[i + 1][k]).sum();
         }
         out
     }
