@@ -147,7 +147,7 @@ impl Summary {
                 let (v, s) = f[k].value_slope(x, dx, ddx);
                 (t, v, s)
             });
-            self.records[k].step(&f[k], w.measure(), [a, b], dense, exact);
+            self.records[k].step(&f[k], w.measure(), [a, b], dense, None, exact);
         }
         self.until = ends[1].0;
     }
@@ -200,7 +200,7 @@ impl Summary {
             if which[k] {
                 let a = &bounds.along[k];
                 let ends = [from, t].map(|t| (t, a.value(t), a.slope(t)));
-                self.records[k].step(&f[k], w.measure(), ends, dense, exact);
+                self.records[k].step(&f[k], w.measure(), ends, dense, Some(a), exact);
             }
         }
         self.until = t;

@@ -6,7 +6,6 @@
 
 use nalgebra::SVector;
 
-use super::find_root;
 use super::polynomial::Poly;
 
 /// A watched quantity f = c + a·y + b·y', with f' = a·y' + b·y''.
@@ -193,6 +192,16 @@ impl Along {
     pub fn slope(&self, t: f64) -> f64 {
         self.poly.slope((t - self.t0) / self.h) / self.h
     }
+    /// The root between `ta` and `tb`, to within `tol`, of a polynomial `p` in the step's
+    /// variable (see [`Poly::root`]).
+    pub fn root(&self, p: &Poly, ta: f64, tb: f64, tol: f64) -> f64 {
+        let s = p.root(
+            (ta - self.t0) / self.h,
+            (tb - self.t0) / self.h,
+            tol / self.h,
+        );
+        self.t0 + self.h * s
+    }
 }
 
 /// The dense output of a step: t ↦ (y, y', y''), and the state's components along it as
@@ -262,8 +271,9 @@ impl Record {
     /// Takes in a stretch of a step: the quantity's value and slope at both ends, `ends`
     /// (t, f, f'), as they count there (one-sided limits at an event); `dense` the step's
     /// dense output, on which the quantity is made (from the state's components) if an
-    /// extremum or a crossing is to be located. `exact` gives y' at an interior point from
-    /// the equations, for a quantity that uses y' and may set a new peak there.
+    /// extremum or a crossing is to be located, unless `along` already holds it. `exact`
+    /// gives y' at an interior point from the equations, for a quantity that uses y' and may
+    /// set a new peak there.
     #[inline(always)] // the quick path, inside the watch's loop over the quantities
     pub fn step<const N: usize>(
         &mut self,
@@ -271,6 +281,7 @@ impl Record {
         m: Measure,
         ends: [(f64, f64, f64); 2],
         dense: &dyn Dense<N>,
+        along: Option<&Along>,
         exact: &mut dyn FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
     ) {
         let [(t0, f0, s0), (t1, f1, s1)] = ends;
@@ -280,14 +291,14 @@ impl Record {
             Measure::Max => s0 > 0.0 && s1 < 0.0,
         };
         if turns && t1 > t0 {
-            return self.turning(w, m, ends, dense, exact);
+            return self.turning(w, m, ends, dense, along, exact);
         }
         // The ends are the stretch's extremes: the common case, with nothing to locate
         // unless |f| falls into the band.
         self.offer(measured(m, f0), t0);
         self.offer(measured(m, f1), t1);
         let band = SETTLING_SHARE * self.peak.abs();
-        self.settle(w, band, (t0, f0), (t1, f1), &mut None, dense);
+        self.settle(w, band, (t0, f0), (t1, f1), &mut along.copied(), dense);
     }
 
     /// A stretch with a turn inside: located where it can change the records.
@@ -298,15 +309,19 @@ impl Record {
         m: Measure,
         ends: [(f64, f64, f64); 2],
         dense: &dyn Dense<N>,
+        along: Option<&Along>,
         exact: &mut dyn FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
     ) {
-        let [(t0, f0, s0), (t1, f1, s1)] = ends;
-        let f = w.along(&mut Components::new(dense));
+        // The turn is located on the quantity's polynomial, whose slope changes sign there.
+        let [(t0, f0, _), (t1, f1, _)] = ends;
+        let f = along
+            .copied()
+            .unwrap_or_else(|| w.along(&mut Components::new(dense)));
         let mut pieces = [(t0, f0), (t1, f1), (t1, f1)];
         // As if there were no turn where the records come out the same.
         if self.turn_matters(m, &f, f0, f1) {
             let tol = 1e-13 + 4.0 * f64::EPSILON * t1.abs();
-            let tm = find_root(|t| f.slope(t), t0, t1, s0, s1, tol);
+            let tm = f.root(&f.poly.derivative(), t0, t1, tol);
             let mut fm = f.value(tm);
             if w.uses_rate() && measured(m, fm) > 0.99 * self.peak {
                 let y = dense.jet(tm)[0];
@@ -352,7 +367,7 @@ impl Record {
         if fb.abs() >= band {
             self.last_above = tb;
         } else if fa.abs() >= band {
-            self.cross(w, band, (ta, fa), (tb, fb), along, dense);
+            self.cross(w, band, (ta, fa), tb, along, dense);
         }
     }
 
@@ -363,16 +378,18 @@ impl Record {
         w: &Linear<N>,
         band: f64,
         (ta, fa): (f64, f64),
-        (tb, fb): (f64, f64),
+        tb: f64,
         along: &mut Option<Along>,
         dense: &dyn Dense<N>,
     ) {
         let f = *along.get_or_insert_with(|| w.along(&mut Components::new(dense)));
-        let g = |t: f64| f.value(t).abs() - band;
+        // |f| = ±f up to the crossing, where ±f − band changes sign once (f is monotone
+        // here).
+        let g = fa.signum() * f.poly - band;
         let tol = 1e-12 + 4.0 * f64::EPSILON * tb.abs();
         // The root on b's side has g < 0: the crossing is the last point at or above the
         // band to within the tolerance.
-        let tc = find_root(g, ta, tb, fa.abs() - band, fb.abs() - band, tol);
+        let tc = f.root(&g, ta, tb, tol);
         self.last_above = self.last_above.max(tc);
     }
 

@@ -48,6 +48,45 @@ impl Poly {
         }
     }
 
+    /// The root of p between `a` and `b`, where p changes sign (or is zero at an end), to
+    /// within `tol`: Newton's method kept inside a bracket (a step out of it bisects; a step
+    /// shorter than the tolerance is lengthened to it, so that the bracket closes from both
+    /// sides). Returns the end of the final bracket on b's side (where p has the sign of
+    /// p(b)), or a point where p is zero.
+    pub fn root(&self, mut a: f64, mut b: f64, tol: f64) -> f64 {
+        let d = self.derivative();
+        let (pa, pb) = (self.value(a), self.value(b));
+        if pb == 0.0 || pa == 0.0 {
+            return if pb == 0.0 { b } else { a };
+        }
+        let positive_at_b = pb > 0.0;
+        let mut x = a - pa * (b - a) / (pb - pa);
+        for _ in 0..100 {
+            if !(x > a.min(b) && x < a.max(b)) {
+                x = 0.5 * (a + b);
+            }
+            let px = self.value(x);
+            if px == 0.0 {
+                return x;
+            }
+            if (px > 0.0) == positive_at_b {
+                b = x;
+            } else {
+                a = x;
+            }
+            if (b - a).abs() <= tol {
+                break;
+            }
+            let step = px / d.value(x);
+            x -= if step.abs() < 0.5 * tol {
+                (0.5 * tol).copysign(step)
+            } else {
+                step
+            };
+        }
+        b
+    }
+
     /// p'(s) as a polynomial.
     pub fn derivative(&self) -> Poly {
         let mut c = [0.0; TERMS];
@@ -127,5 +166,33 @@ mod tests {
         assert_eq!(p.slope(3.0), 7.0);
         assert_eq!(p.derivative().value(3.0), 7.0);
         assert_eq!((2.0 * p - p).value(0.5), p.value(0.5));
+    }
+
+    /// Roots of (s − r)·q(s), q without a root in [0, 1], found to the tolerance with the
+    /// bracket's end on b's side, for brackets either way round and of either sign.
+    #[test]
+    fn roots_inside_a_bracket() {
+        let mut seed = 7u64;
+        let mut uniform = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..2000 {
+            let r = 0.01 + 0.98 * uniform();
+            // q = c0 + c1 s + c2 s² + c3 s³ with c0 > |c1| + |c2| + |c3|: no root in [0, 1].
+            let (c1, c2, c3) = (uniform() - 0.5, uniform() - 0.5, uniform() - 0.5);
+            let q = Poly([1.6 + uniform(), c1, c2, c3, 0.0]);
+            let scale = if uniform() < 0.5 { -3.0 } else { 0.2 };
+            let p = scale * ((Poly::S - r) * q);
+            let tol = 1e-12;
+            for (a, b) in [(0.0, 1.0), (1.0, 0.0), (r - 0.3 * uniform(), r + 0.01)] {
+                let x = p.root(a, b, tol);
+                assert!((x - r).abs() <= tol, "{x} vs {r}");
+                let px = p.value(x);
+                assert!(px == 0.0 || (px > 0.0) == (p.value(b) > 0.0), "{x}: {px}");
+            }
+        }
     }
 }
