@@ -211,6 +211,7 @@ impl fmi::Model for Launcher {
         Ok(())
     }
 
+    #[inline]
     fn step(
         &mut self,
         to: f64,

@@ -450,6 +450,26 @@ impl Simulator {
         stop_at_events: bool,
         on_step: &mut dyn FnMut(f64) -> Option<f64>,
     ) -> Result<Advance, SolverError> {
+        // The common case, served from the last step's interpolant: no event or breakpoint
+        // waiting and no restart due (what the loop below does first, without its set-up).
+        if self.pending.is_none()
+            && !self.needs_restart
+            && t_out >= self.t
+            && t_out <= self.solver.t()
+        {
+            self.move_inside_step(t_out);
+            return Ok(Advance::Reached);
+        }
+        self.advance_by_steps(t_out, stop_at_events, on_step)
+    }
+
+    /// [`Simulator::advance`] where it may step.
+    fn advance_by_steps(
+        &mut self,
+        t_out: f64,
+        stop_at_events: bool,
+        on_step: &mut dyn FnMut(f64) -> Option<f64>,
+    ) -> Result<Advance, SolverError> {
         if !(t_out.is_finite() && t_out >= self.t) {
             return Err(SolverError::BadTarget {
                 t: self.t,
