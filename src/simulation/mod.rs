@@ -176,7 +176,8 @@ impl Simulator {
         // the dense output's bounds do not cover exactly), from where the records stand.
         if t1 > t0 && self.t > summary.until && summary.until >= t0 && self.t < self.solver.t() {
             let key = (t0, t1, self.solver.stats().accepted, self.inputs);
-            let bounds = bounds.for_step(key, &self.watched, &self.solver);
+            bounds.for_step(key, &self.watched, &self.solver);
+            bounds.classify(&summary);
             let open = summary.settle_by_bounds(bounds, self.t);
             if open.contains(&true) {
                 summary.until = self.summary.until;

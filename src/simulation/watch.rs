@@ -152,7 +152,8 @@ impl Summary {
         self.until = ends[1].0;
     }
 
-    /// Takes in a stretch inside a step whose bounds of each |f| are `bounds`, for the
+    /// Takes in a stretch inside a step whose bounds of each |f| are `bounds`, from the step's
+    /// start (`bounds` classified for these records, [`StepBounds::classify`]), for the
     /// quantities whose records the bounds settle: below 0.99 of its peak throughout, a
     /// quantity neither sets a peak nor (a uses-rate one) calls for the exact rate; inside
     /// the band throughout, its settling time stays; outside it throughout, the settling time
@@ -160,23 +161,19 @@ impl Summary {
     /// stretch's end. These are the records the stretch would give. Returns the quantities the
     /// bounds leave open (to be taken in by `stretch_along`).
     pub fn settle_by_bounds(&mut self, bounds: &StepBounds, t: f64) -> [bool; WATCHED] {
-        // Margins for the rounding of the dense output where the stretch evaluates it.
-        const MARGIN: f64 = 1e-9;
         let mut open = [false; WATCHED];
         for (k, r) in self.records.iter_mut().enumerate() {
-            let (lo, hi) = bounds.abs[k];
-            let band = SETTLING_SHARE * r.peak.abs();
-            if hi.is_nan() || hi > 0.99 * r.peak {
-                open[k] = true;
-            } else if hi * (1.0 + MARGIN) < band {
-            } else if lo >= band * (1.0 + MARGIN)
-                || bounds.along[k].value(t).abs() - MARGIN * hi >= band * (1.0 + MARGIN)
-            {
-                // At or above the band at the end, below 0.99 of the peak throughout: with a
-                // turn or without, the full stretch ends with the settling time at t.
-                r.last_above = t;
-            } else {
-                open[k] = true;
+            match bounds.settled[k] {
+                Settled::Quiet => {}
+                Settled::Above => r.last_above = t,
+                Settled::AboveIf(band) => {
+                    if bounds.along[k].value(t).abs() - MARGIN * bounds.abs[k].1 >= band {
+                        r.last_above = t;
+                    } else {
+                        open[k] = true;
+                    }
+                }
+                Settled::Open => open[k] = true,
             }
         }
         self.until = t;
@@ -217,6 +214,25 @@ impl Summary {
     }
 }
 
+/// The margin for the rounding of the dense output where a stretch evaluates it.
+const MARGIN: f64 = 1e-9;
+
+/// What a step's bounds of a quantity's |f| settle of its records at a read inside the step,
+/// given the records at the step's start (the peak, and so the band, stays below 0.99 of
+/// the peak).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Settled {
+    /// Inside the band throughout: the records stay.
+    Quiet,
+    /// At or above the band throughout: the settling time is the read's time.
+    Above,
+    /// Above the band at the read's time if |f| there, less the margin, reaches this
+    /// (the band with its margin); open otherwise.
+    AboveIf(f64),
+    /// Left to the stretch on the quantity's polynomial.
+    Open,
+}
+
 /// Bounds of each watched |f| over one solver step, from its dense output: (lower, upper).
 /// Made once a step, when the summary is first read inside it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -226,6 +242,10 @@ pub struct StepBounds {
     pub abs: [(f64, f64); WATCHED],
     /// Each quantity along the step.
     pub along: [Along; WATCHED],
+    /// What the bounds settle, for records with the peaks `settled_for` at the step's start
+    /// (all the classification depends on).
+    settled: [Settled; WATCHED],
+    settled_for: Option<[f64; WATCHED]>,
 }
 
 impl StepBounds {
@@ -235,7 +255,7 @@ impl StepBounds {
         key: (f64, f64, u64, Inputs),
         f: &Functionals,
         dense: &dyn Dense<STATES>,
-    ) -> &Self {
+    ) {
         if self.key != Some(key) {
             let mut y = Components::new(dense);
             for (k, w) in f.iter().enumerate() {
@@ -244,8 +264,31 @@ impl StepBounds {
                 self.along[k] = f;
             }
             self.key = Some(key);
+            self.settled_for = None;
         }
-        self
+    }
+
+    /// Classifies each quantity for reads inside the step from the records `start` at its
+    /// start ([`Summary::settle_by_bounds`]), unless done for these records.
+    pub fn classify(&mut self, start: &Summary) {
+        let peaks = start.records.map(|r| r.peak);
+        if self.settled_for == Some(peaks) {
+            return;
+        }
+        for (k, r) in start.records.iter().enumerate() {
+            let (lo, hi) = self.abs[k];
+            let band = SETTLING_SHARE * r.peak.abs();
+            self.settled[k] = if hi.is_nan() || hi > 0.99 * r.peak {
+                Settled::Open
+            } else if hi * (1.0 + MARGIN) < band {
+                Settled::Quiet
+            } else if lo >= band * (1.0 + MARGIN) {
+                Settled::Above
+            } else {
+                Settled::AboveIf(band * (1.0 + MARGIN))
+            };
+        }
+        self.settled_for = Some(peaks);
     }
 }
 
@@ -255,6 +298,8 @@ impl Default for StepBounds {
             key: None,
             abs: [(0.0, 0.0); WATCHED],
             along: [Along::constant(0.0, 0.0); WATCHED],
+            settled: [Settled::Open; WATCHED],
+            settled_for: None,
         }
     }
 }
