@@ -6,9 +6,9 @@
 
 use super::variables::{Access, STATE_OF, VARIABLES};
 use super::Launcher;
-use crate::model::{Outputs, State};
+use crate::model::{Inputs, Outputs, State};
 use crate::simulation::watch::Summary;
-use crate::simulation::StepBounds;
+use crate::simulation::{Simulator, StepBounds};
 
 /// The part of a point's values a Float64 variable belongs to (a bit of a mask).
 const SETUP: u8 = 1;
@@ -160,46 +160,54 @@ impl Launcher {
             self.point.made |= missing;
             return Ok(());
         }
-        // The live simulation, or before initialization ends the one the settings would
-        // start (built once for every part it makes).
-        let built;
-        let sim = match &self.sim {
-            Some(sim) => sim,
-            None => {
-                built = self.setup_simulator()?;
-                &built
-            }
-        };
-        let point = &mut self.point;
-        if missing & (STATE | OUTPUTS) != 0 {
-            let x = if point.made & STATE != 0 {
-                State::from_fn(|i, _| point.values[STATE_VR[i]])
-            } else {
-                let x = sim.state();
-                for (i, vr) in STATE_VR.iter().enumerate() {
-                    point.values[*vr] = x[i];
-                }
-                x
-            };
-            if missing & OUTPUTS != 0 {
-                let o = sim.outputs_with(&x, &self.inputs);
-                for &i in &OUTPUT_VRS {
-                    if let Access::Real(get) = VARIABLES[i].access {
-                        point.values[i] = get(&o);
-                    }
-                }
-                point.outputs = Some(o);
-            }
+        match &self.sim {
+            Some(sim) => make_from(sim, &self.inputs, &mut self.point, missing),
+            None => self.make_before_initialization(missing)?,
         }
-        if missing & SUMMARY != 0 {
-            let figures = sim.summary_with(&mut point.bounds).figures();
-            for &(vr, slot) in &SUMMARY_SLOTS {
-                point.values[vr] = figures[slot];
-            }
-        }
-        point.made |= missing;
         Ok(())
     }
+
+    /// Before initialization ends, from the simulation the settings would start (built once
+    /// for every part it makes).
+    #[cold]
+    #[inline(never)]
+    fn make_before_initialization(&mut self, missing: u8) -> Result<(), String> {
+        let sim = self.setup_simulator()?;
+        make_from(&sim, &self.inputs, &mut self.point, missing);
+        Ok(())
+    }
+}
+
+/// Makes the parts `missing` (state, outputs, summary) of the point of `sim`.
+#[inline(always)]
+fn make_from(sim: &Simulator, inputs: &Inputs, point: &mut Point, missing: u8) {
+    if missing & (STATE | OUTPUTS) != 0 {
+        let x = if point.made & STATE != 0 {
+            State::from_fn(|i, _| point.values[STATE_VR[i]])
+        } else {
+            let x = sim.state();
+            for (i, vr) in STATE_VR.iter().enumerate() {
+                point.values[*vr] = x[i];
+            }
+            x
+        };
+        if missing & OUTPUTS != 0 {
+            let o = sim.outputs_with(&x, inputs);
+            for &i in &OUTPUT_VRS {
+                if let Access::Real(get) = VARIABLES[i].access {
+                    point.values[i] = get(&o);
+                }
+            }
+            point.outputs = Some(o);
+        }
+    }
+    if missing & SUMMARY != 0 {
+        let figures = sim.summary_with(&mut point.bounds).figures();
+        for &(vr, slot) in &SUMMARY_SLOTS {
+            point.values[vr] = figures[slot];
+        }
+    }
+    point.made |= missing;
 }
 
 /// The value reference of each state, in the order of the state vector.
