@@ -6,7 +6,7 @@
 use crate::model::kinematics::{PHI_P, PHI_V, Y_P};
 use crate::model::{Inputs, Model, State, STATES};
 use crate::solver::extrema::{
-    Along, Components, Dense, Figure, Linear, Measure, Point, Record, SETTLING_SHARE,
+    Along, Components, Dense, Figure, Known, Linear, Measure, Point, Record, Roots, SETTLING_SHARE,
 };
 
 /// The watched quantities, in the order of the summary table.
@@ -147,7 +147,7 @@ impl Summary {
                 let (v, s) = f[k].value_slope(x, dx, ddx);
                 (t, v, s)
             });
-            self.records[k].step(&f[k], w.measure(), [a, b], dense, None, exact);
+            self.records[k].step(&f[k], w.measure(), [a, b], dense, Known::default(), exact);
         }
         self.until = ends[1].0;
     }
@@ -187,7 +187,7 @@ impl Summary {
         &mut self,
         f: &Functionals,
         dense: &dyn Dense<STATES>,
-        bounds: &StepBounds,
+        bounds: &mut StepBounds,
         t: f64,
         exact: &mut dyn FnMut(f64, &State) -> State,
         which: &[bool; WATCHED],
@@ -197,7 +197,11 @@ impl Summary {
             if which[k] {
                 let a = &bounds.along[k];
                 let ends = [from, t].map(|t| (t, a.value(t), a.slope(t)));
-                self.records[k].step(&f[k], w.measure(), ends, dense, Some(a), exact);
+                let known = Known {
+                    along: Some(a),
+                    roots: Some(&mut bounds.roots[k]),
+                };
+                self.records[k].step(&f[k], w.measure(), ends, dense, known, exact);
             }
         }
         self.until = t;
@@ -240,8 +244,9 @@ pub struct StepBounds {
     /// The step and the inputs they were made for: (start, end, accepted steps so far).
     key: Option<(f64, f64, u64, Inputs)>,
     pub abs: [(f64, f64); WATCHED],
-    /// Each quantity along the step.
+    /// Each quantity along the step, and the roots reads have located on it.
     pub along: [Along; WATCHED],
+    roots: [Roots; WATCHED],
     /// What the bounds settle, for records with the peaks `settled_for` at the step's start
     /// (all the classification depends on).
     settled: [Settled; WATCHED],
@@ -264,6 +269,7 @@ impl StepBounds {
                 self.along[k] = f;
             }
             self.key = Some(key);
+            self.roots = [Roots::default(); WATCHED];
             self.settled_for = None;
         }
     }
@@ -298,6 +304,7 @@ impl Default for StepBounds {
             key: None,
             abs: [(0.0, 0.0); WATCHED],
             along: [Along::constant(0.0, 0.0); WATCHED],
+            roots: [Roots::default(); WATCHED],
             settled: [Settled::Open; WATCHED],
             settled_for: None,
         }

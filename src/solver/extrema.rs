@@ -204,6 +204,58 @@ impl Along {
     }
 }
 
+/// Roots located on one quantity's polynomial along one step, for reads at several points
+/// inside the step: a turn or a crossing located by one read (to its tolerance) is the root
+/// of every later stretch from the same start that contains it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Roots {
+    /// (start of the stretch, turn).
+    turn: Option<(f64, f64)>,
+    /// (start of the piece, band, crossing).
+    crossing: Option<(f64, f64, f64)>,
+}
+
+/// What a stretch knows of its quantity along the step: its polynomial, if made already, and
+/// the roots located on it before (reads inside one step).
+#[derive(Debug, Default)]
+pub struct Known<'a> {
+    pub along: Option<&'a Along>,
+    pub roots: Option<&'a mut Roots>,
+}
+
+impl Known<'_> {
+    /// The turn in the stretch from `from` to `to`: the one located before from `from` if it
+    /// lies inside, else `locate()`.
+    fn turn(&mut self, from: f64, to: f64, locate: impl FnOnce() -> f64) -> f64 {
+        let Some(roots) = self.roots.as_deref_mut() else {
+            return locate();
+        };
+        match roots.turn {
+            Some((a, tm)) if a == from && tm < to => tm,
+            _ => {
+                let tm = locate();
+                roots.turn = Some((from, tm));
+                tm
+            }
+        }
+    }
+
+    /// The crossing of `band` on the piece from `from` to `to` (see [`Known::turn`]).
+    fn crossing(&mut self, from: f64, to: f64, band: f64, locate: impl FnOnce() -> f64) -> f64 {
+        let Some(roots) = self.roots.as_deref_mut() else {
+            return locate();
+        };
+        match roots.crossing {
+            Some((a, b, tc)) if a == from && b == band && tc <= to => tc,
+            _ => {
+                let tc = locate();
+                roots.crossing = Some((from, band, tc));
+                tc
+            }
+        }
+    }
+}
+
 /// The dense output of a step: t ↦ (y, y', y''), and the state's components along it as
 /// polynomials (so that a watched quantity is one polynomial along the step, whose extrema and
 /// crossings cost a few operations per trial point, not an interpolation).
@@ -271,7 +323,7 @@ impl Record {
     /// Takes in a stretch of a step: the quantity's value and slope at both ends, `ends`
     /// (t, f, f'), as they count there (one-sided limits at an event); `dense` the step's
     /// dense output, on which the quantity is made (from the state's components) if an
-    /// extremum or a crossing is to be located, unless `along` already holds it. `exact`
+    /// extremum or a crossing is to be located, unless `known` already holds it. `exact`
     /// gives y' at an interior point from the equations, for a quantity that uses y' and may
     /// set a new peak there.
     #[inline(always)] // the quick path, inside the watch's loop over the quantities
@@ -281,7 +333,7 @@ impl Record {
         m: Measure,
         ends: [(f64, f64, f64); 2],
         dense: &dyn Dense<N>,
-        along: Option<&Along>,
+        known: Known<'_>,
         exact: &mut dyn FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
     ) {
         let [(t0, f0, s0), (t1, f1, s1)] = ends;
@@ -291,14 +343,14 @@ impl Record {
             Measure::Max => s0 > 0.0 && s1 < 0.0,
         };
         if turns && t1 > t0 {
-            return self.turning(w, m, ends, dense, along, exact);
+            return self.turning(w, m, ends, dense, known, exact);
         }
         // The ends are the stretch's extremes: the common case, with nothing to locate
         // unless |f| falls into the band.
         self.offer(measured(m, f0), t0);
         self.offer(measured(m, f1), t1);
         let band = SETTLING_SHARE * self.peak.abs();
-        self.settle(w, band, (t0, f0), (t1, f1), &mut along.copied(), dense);
+        self.settle(w, band, (t0, f0), (t1, f1), &mut { known }, dense);
     }
 
     /// A stretch with a turn inside: located where it can change the records.
@@ -309,19 +361,24 @@ impl Record {
         m: Measure,
         ends: [(f64, f64, f64); 2],
         dense: &dyn Dense<N>,
-        along: Option<&Along>,
+        known: Known<'_>,
         exact: &mut dyn FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
     ) {
         // The turn is located on the quantity's polynomial, whose slope changes sign there.
         let [(t0, f0, _), (t1, f1, _)] = ends;
-        let f = along
+        let f = known
+            .along
             .copied()
             .unwrap_or_else(|| w.along(&mut Components::new(dense)));
+        let mut known = Known {
+            along: Some(&f),
+            roots: known.roots,
+        };
         let mut pieces = [(t0, f0), (t1, f1), (t1, f1)];
         // As if there were no turn where the records come out the same.
         if self.turn_matters(m, &f, f0, f1) {
             let tol = 1e-13 + 4.0 * f64::EPSILON * t1.abs();
-            let tm = f.root(&f.poly.derivative(), t0, t1, tol);
+            let tm = known.turn(t0, t1, || f.root(&f.poly.derivative(), t0, t1, tol));
             let mut fm = f.value(tm);
             if w.uses_rate() && measured(m, fm) > 0.99 * self.peak {
                 let y = dense.jet(tm)[0];
@@ -333,9 +390,8 @@ impl Record {
             self.offer(measured(m, f), t);
         }
         let band = SETTLING_SHARE * self.peak.abs();
-        let mut along = Some(f);
-        self.settle(w, band, pieces[0], pieces[1], &mut along, dense);
-        self.settle(w, band, pieces[1], pieces[2], &mut along, dense);
+        self.settle(w, band, pieces[0], pieces[1], &mut known, dense);
+        self.settle(w, band, pieces[1], pieces[2], &mut known, dense);
     }
 
     /// Whether a turn inside a step, between values `f0` and `f1` at its ends, can change the
@@ -350,7 +406,7 @@ impl Record {
     }
 
     /// Settling on one monotone piece from a to b: the last time |f| is at or above `band`
-    /// (the share of the peak). `along` is the quantity along the step, if made already.
+    /// (the share of the peak).
     #[inline]
     fn settle<const N: usize>(
         &mut self,
@@ -358,7 +414,7 @@ impl Record {
         band: f64,
         (ta, fa): (f64, f64),
         (tb, fb): (f64, f64),
-        along: &mut Option<Along>,
+        known: &mut Known<'_>,
         dense: &dyn Dense<N>,
     ) {
         if tb <= ta {
@@ -367,7 +423,7 @@ impl Record {
         if fb.abs() >= band {
             self.last_above = tb;
         } else if fa.abs() >= band {
-            self.cross(w, band, (ta, fa), tb, along, dense);
+            self.cross(w, band, (ta, fa), tb, known, dense);
         }
     }
 
@@ -379,17 +435,20 @@ impl Record {
         band: f64,
         (ta, fa): (f64, f64),
         tb: f64,
-        along: &mut Option<Along>,
+        known: &mut Known<'_>,
         dense: &dyn Dense<N>,
     ) {
-        let f = *along.get_or_insert_with(|| w.along(&mut Components::new(dense)));
+        let f = known
+            .along
+            .copied()
+            .unwrap_or_else(|| w.along(&mut Components::new(dense)));
         // |f| = ±f up to the crossing, where ±f − band changes sign once (f is monotone
         // here).
         let g = fa.signum() * f.poly - band;
         let tol = 1e-12 + 4.0 * f64::EPSILON * tb.abs();
         // The root on b's side has g < 0: the crossing is the last point at or above the
         // band to within the tolerance.
-        let tc = f.root(&g, ta, tb, tol);
+        let tc = known.crossing(ta, tb, band, || f.root(&g, ta, tb, tol));
         self.last_above = self.last_above.max(tc);
     }
 
