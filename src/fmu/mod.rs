@@ -180,7 +180,7 @@ impl fmi::Model for Launcher {
 
     fn get_int32(&mut self, vr: u32) -> FmiResult<i32> {
         match Self::var(vr)?.access {
-            Access::Integer(get) => Ok(get(self.outputs()?)),
+            Access::Integer(get) => Ok(get(&self.outputs()?)),
             _ => Err(format!("value reference {vr} is not an Int32").into()),
         }
     }

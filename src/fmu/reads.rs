@@ -84,7 +84,6 @@ pub(super) struct Point {
     made: u8,
     /// Every Float64 value of the parts made, by value reference.
     values: [f64; COUNT],
-    outputs: Option<Outputs>,
     /// The watched quantities' bounds over the solver's last step (kept across points: one
     /// step holds many).
     bounds: StepBounds,
@@ -95,7 +94,6 @@ impl Default for Point {
         Self {
             made: 0,
             values: [0.0; COUNT],
-            outputs: None,
             bounds: StepBounds::default(),
         }
     }
@@ -105,7 +103,6 @@ impl Point {
     /// Forgets every part (the point moved, or something it depends on was set).
     pub(super) fn clear(&mut self) {
         self.made = 0;
-        self.outputs = None;
     }
 }
 
@@ -135,10 +132,13 @@ impl Launcher {
         }
     }
 
-    /// The outputs now (for the Int32 outputs).
-    pub(super) fn outputs(&mut self) -> Result<&Outputs, String> {
-        self.make(OUTPUTS)?;
-        Ok(self.point.outputs.as_ref().expect("made with its part"))
+    /// The outputs now, for the Int32 outputs (made for each such read: the Real ones, read
+    /// at every point, take theirs from the outputs part).
+    pub(super) fn outputs(&self) -> Result<Outputs, String> {
+        match &self.sim {
+            Some(sim) => Ok(sim.outputs()),
+            None => Ok(self.setup_simulator()?.outputs()),
+        }
     }
 
     /// Makes the parts of `need` not yet made.
@@ -198,7 +198,6 @@ fn make_from(sim: &Simulator, inputs: &Inputs, point: &mut Point, missing: u8) {
                     point.values[i] = get(&o);
                 }
             }
-            point.outputs = Some(o);
         }
     }
     if missing & SUMMARY != 0 {

@@ -276,6 +276,13 @@ impl Model {
     /// f = [−(m_p + m_v) g + m_v h ω² c − S₁ − S₂, m_v g h s − l₁ S₁ + l₂ S₂ + S₃, −S₃].
     /// (tests/physics.rs holds it to the general assembly.)
     pub fn exited_accelerations(&self, x: &State, inp: &Inputs) -> Option<Vector4<f64>> {
+        self.exited_dynamics(x, inp).map(|(qdd, _)| qdd)
+    }
+
+    /// The accelerations after the exit and the element forces they come from (for the
+    /// outputs, which carry both).
+    #[inline]
+    pub fn exited_dynamics(&self, x: &State, inp: &Inputs) -> Option<(Vector4<f64>, [f64; 3])> {
         let p = &self.params;
         let (phi, w) = (x[PHI_P], x[4 + PHI_P]);
         let (s, c) = super::kinematics::sin_cos(phi);
@@ -288,12 +295,13 @@ impl Model {
         if !(det > 0.0 && p.sight_j > 0.0) {
             return None;
         }
-        Some(Vector4::new(
+        let qdd = Vector4::new(
             (d * f_y - b * f_phi) / det,
             (a * f_phi - b * f_y) / det,
             -s3 / p.sight_j,
             0.0,
-        ))
+        );
+        Some((qdd, [s1, s2, s3]))
     }
 
     /// The element forces after the exit [eq:exited], positive in tension: S₁ and S₂ of the

@@ -121,8 +121,7 @@ impl Model {
         exit: Option<&ExitValues>,
     ) -> Outputs {
         if phase == Phase::Exited {
-            if let Some(qdd) = self.exited_accelerations(x, inp) {
-                let [s1, s2, _] = self.exited_forces(x, inp);
+            if let Some((qdd, [s1, s2, _])) = self.exited_dynamics(x, inp) {
                 let exit = exit.copied().unwrap_or_default();
                 return self.assemble(x, &qdd, [-s1, -s2], exit.motor(), phase, exit);
             }
