@@ -179,7 +179,7 @@ impl Simulator {
             bounds.for_step(key, &self.watched, &self.solver);
             bounds.classify(&summary);
             let open = summary.settle_by_bounds(bounds, self.t);
-            if open.contains(&true) {
+            if !open.is_empty() {
                 summary.until = self.summary.until;
                 let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
                 let mut exact = |t: f64, y: &State| seg.rhs(t, y);
@@ -189,7 +189,7 @@ impl Simulator {
                     bounds,
                     self.t,
                     &mut exact,
-                    &open,
+                    open,
                 );
             }
             return summary;

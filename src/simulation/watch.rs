@@ -160,20 +160,17 @@ impl Summary {
     /// (or, with its value at the end at or above the band, whatever the turns) is the
     /// stretch's end. These are the records the stretch would give. Returns the quantities the
     /// bounds leave open (to be taken in by `stretch_along`).
-    pub fn settle_by_bounds(&mut self, bounds: &StepBounds, t: f64) -> [bool; WATCHED] {
-        let mut open = [false; WATCHED];
-        for (k, r) in self.records.iter_mut().enumerate() {
-            match bounds.settled[k] {
-                Settled::Quiet => {}
-                Settled::Above => r.last_above = t,
-                Settled::AboveIf(band) => {
-                    if bounds.along[k].value(t).abs() - MARGIN * bounds.abs[k].1 >= band {
-                        r.last_above = t;
-                    } else {
-                        open[k] = true;
-                    }
-                }
-                Settled::Open => open[k] = true,
+    pub fn settle_by_bounds(&mut self, bounds: &StepBounds, t: f64) -> Quantities {
+        let mut open = bounds.open;
+        for k in bounds.above.iter() {
+            self.records[k].last_above = t;
+        }
+        for k in bounds.above_if.iter() {
+            // Above the band at t by the value there, less its margin; open otherwise.
+            if bounds.along[k].value(t).abs() - MARGIN * bounds.abs[k].1 >= bounds.band[k] {
+                self.records[k].last_above = t;
+            } else {
+                open.insert(k);
             }
         }
         self.until = t;
@@ -190,19 +187,18 @@ impl Summary {
         bounds: &mut StepBounds,
         t: f64,
         exact: &mut dyn FnMut(f64, &State) -> State,
-        which: &[bool; WATCHED],
+        which: Quantities,
     ) {
         let from = self.until;
-        for (k, w) in Watched::ALL.iter().enumerate() {
-            if which[k] {
-                let a = &bounds.along[k];
-                let ends = [from, t].map(|t| (t, a.value(t), a.slope(t)));
-                let known = Known {
-                    along: Some(a),
-                    roots: Some(&mut bounds.roots[k]),
-                };
-                self.records[k].step(&f[k], w.measure(), ends, dense, known, exact);
-            }
+        for k in which.iter() {
+            let a = &bounds.along[k];
+            let ends = [from, t].map(|t| (t, a.value(t), a.slope(t)));
+            let known = Known {
+                along: Some(a),
+                roots: Some(&mut bounds.roots[k]),
+            };
+            let m = Watched::ALL[k].measure();
+            self.records[k].step(&f[k], m, ends, dense, known, exact);
         }
         self.until = t;
     }
@@ -221,20 +217,26 @@ impl Summary {
 /// The margin for the rounding of the dense output where a stretch evaluates it.
 const MARGIN: f64 = 1e-9;
 
-/// What a step's bounds of a quantity's |f| settle of its records at a read inside the step,
-/// given the records at the step's start (the peak, and so the band, stays below 0.99 of
-/// the peak).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Settled {
-    /// Inside the band throughout: the records stay.
-    Quiet,
-    /// At or above the band throughout: the settling time is the read's time.
-    Above,
-    /// Above the band at the read's time if |f| there, less the margin, reaches this
-    /// (the band with its margin); open otherwise.
-    AboveIf(f64),
-    /// Left to the stretch on the quantity's polynomial.
-    Open,
+/// A set of watched quantities (bit k for quantity k).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Quantities(u16);
+
+impl Quantities {
+    pub fn insert(&mut self, k: usize) {
+        self.0 |= 1 << k;
+    }
+    pub fn is_empty(self) -> bool {
+        self.0 == 0
+    }
+    /// The quantities in the set, in order.
+    pub fn iter(self) -> impl Iterator<Item = usize> {
+        let mut bits = self.0;
+        std::iter::from_fn(move || {
+            let k = bits.trailing_zeros() as usize;
+            bits &= bits.wrapping_sub(1);
+            (k < WATCHED).then_some(k)
+        })
+    }
 }
 
 /// Bounds of each watched |f| over one solver step, from its dense output: (lower, upper).
@@ -247,9 +249,17 @@ pub struct StepBounds {
     /// Each quantity along the step, and the roots reads have located on it.
     pub along: [Along; WATCHED],
     roots: [Roots; WATCHED],
-    /// What the bounds settle, for records with the peaks `settled_for` at the step's start
-    /// (all the classification depends on).
-    settled: [Settled; WATCHED],
+    /// What the bounds settle of the records at a read inside the step, for records with the
+    /// peaks `settled_for` at the step's start (all it depends on; the peak, and so the
+    /// band, stays below 0.99 of the peak): a quantity in none of the sets lies inside the
+    /// band throughout (its records stay); `above`, at or above it throughout (the settling
+    /// time is the read's time); `above_if`, above it at the read's time if |f| there, less
+    /// the margin, reaches `band` (the band with its margin), else open; `open`, left to the
+    /// stretch on the quantity's polynomial.
+    above: Quantities,
+    above_if: Quantities,
+    open: Quantities,
+    band: [f64; WATCHED],
     settled_for: Option<[f64; WATCHED]>,
 }
 
@@ -281,18 +291,19 @@ impl StepBounds {
         if self.settled_for == Some(peaks) {
             return;
         }
+        (self.above, self.above_if, self.open) = Default::default();
         for (k, r) in start.records.iter().enumerate() {
             let (lo, hi) = self.abs[k];
             let band = SETTLING_SHARE * r.peak.abs();
-            self.settled[k] = if hi.is_nan() || hi > 0.99 * r.peak {
-                Settled::Open
+            if hi.is_nan() || hi > 0.99 * r.peak {
+                self.open.insert(k);
             } else if hi * (1.0 + MARGIN) < band {
-                Settled::Quiet
             } else if lo >= band * (1.0 + MARGIN) {
-                Settled::Above
+                self.above.insert(k);
             } else {
-                Settled::AboveIf(band * (1.0 + MARGIN))
-            };
+                self.above_if.insert(k);
+                self.band[k] = band * (1.0 + MARGIN);
+            }
         }
         self.settled_for = Some(peaks);
     }
@@ -305,7 +316,10 @@ impl Default for StepBounds {
             abs: [(0.0, 0.0); WATCHED],
             along: [Along::constant(0.0, 0.0); WATCHED],
             roots: [Roots::default(); WATCHED],
-            settled: [Settled::Open; WATCHED],
+            above: Quantities::default(),
+            above_if: Quantities::default(),
+            open: Quantities::default(),
+            band: [0.0; WATCHED],
             settled_for: None,
         }
     }
