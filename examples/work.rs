@@ -2,6 +2,8 @@
 //! executes (callgrind counts them exactly and repeatably, where wall times drift):
 //! - `launch`: instantiate, initialize at rtol 1e-6, 3000 × fmi2DoStep of 1 ms, free;
 //! - `outputs`: the same, with fmi2GetReal of every Real output after each step;
+//! - `signals`: the same, with fmi2GetReal of every Real output but the summary outputs (the
+//!   running peaks, their times and the settling times) after each step;
 //! - `sample`: one dispersion sample: instantiate, set the parameters, initialize, one
 //!   fmi2DoStep 0-3 s, read the summary outputs, free.
 //!
@@ -10,12 +12,12 @@
 //! counts only what runs inside the FMU's functions.
 
 use fmi::fmi2::import::{Instance, Library};
-use shorad_launch::fmu::variables::{real_outputs, summary_outputs, GUID};
+use shorad_launch::fmu::variables::{real_outputs, summary_outputs, Access, GUID};
 use shorad_launch::model::{Params, PARAMS};
 
 fn main() -> Result<(), String> {
     let mut args = std::env::args().skip(1);
-    let usage = "usage: work LIBRARY launch|outputs|sample [RUNS]";
+    let usage = "usage: work LIBRARY launch|outputs|signals|sample [RUNS]";
     let so = args.next().ok_or(usage)?;
     let mode = args.next().ok_or(usage)?;
     let runs: usize = args
@@ -25,6 +27,10 @@ fn main() -> Result<(), String> {
     let lib = Library::load(std::path::Path::new(&so))?;
     let all: Vec<u32> = real_outputs().map(|(vr, _)| vr).collect();
     let summary: Vec<u32> = summary_outputs().map(|(vr, _)| vr).collect();
+    let signals: Vec<u32> = real_outputs()
+        .filter(|(_, v)| !matches!(v.access, Access::Summary(..)))
+        .map(|(vr, _)| vr)
+        .collect();
     let params = Params::default();
     let values: Vec<f64> = PARAMS.iter().map(|p| (p.get)(&params)).collect();
     let param_vrs: Vec<u32> = (0..PARAMS.len() as u32).collect();
@@ -32,12 +38,17 @@ fn main() -> Result<(), String> {
     for _ in 0..runs {
         let mut fmu = Instance::new(&lib, "work", GUID)?;
         match mode.as_str() {
-            "launch" | "outputs" => {
+            "launch" | "outputs" | "signals" => {
+                let read = match mode.as_str() {
+                    "outputs" => &all[..],
+                    "signals" => &signals[..],
+                    _ => &[],
+                };
                 fmu.initialize(1e-6, 3.0)?;
                 for k in 1..=3000 {
                     fmu.step_to(k as f64 * 1e-3)?;
-                    if mode == "outputs" {
-                        fmu.get_real(&all, &mut out)?;
+                    if !read.is_empty() {
+                        fmu.get_real(read, &mut out[..read.len()])?;
                     }
                 }
             }

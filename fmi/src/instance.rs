@@ -168,12 +168,16 @@ impl<M: Model> Instance<M> {
         );
     }
 
+    #[inline]
     pub fn log_call(&self, call: &Call) {
-        self.logger.log(
-            Status::Ok,
-            LOG_CALLS,
-            format_args!("{}() -> state {}", call.name, self.state),
-        );
+        // Checked first: the message is not even laid out when nobody asked for it.
+        if self.logger.enabled(LOG_CALLS) {
+            self.logger.log(
+                Status::Ok,
+                LOG_CALLS,
+                format_args!("{}() -> state {}", call.name, self.state),
+            );
+        }
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<()> {
@@ -241,7 +245,7 @@ impl<M: Model> Instance<M> {
         if !t.is_finite() {
             return Err(format!("currentCommunicationPoint {t} is not finite").into());
         }
-        if !(h.is_finite() && h > 0.0) {
+        if !(h > 0.0 && h < f64::INFINITY) {
             return Err(format!("communicationStepSize {h} is not finite and > 0").into());
         }
         let slack = 1e-12 * self.time.abs().max(1.0);
