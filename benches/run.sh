@@ -15,12 +15,13 @@ for run in 1 2 3; do
     | head -n 1
 done
 # The work inside the FMU's binary (instantiate to free), in instructions: callgrind counts
-# them exactly and repeatably, where wall times drift. Three workloads of examples/work.rs on
+# them exactly and repeatably, where wall times drift. Four workloads of examples/work.rs on
 # the packaged binary: 3000 x fmi2DoStep(1 ms) at rtol 1e-6; the same with fmi2GetReal of
-# every Real output after each step; one dispersion sample (one fmi2DoStep 0-3 s).
+# every Real output after each step; the same with every Real output but the summary outputs;
+# one dispersion sample (one fmi2DoStep 0-3 s).
 cargo build -q --release --example work
 so=target/fmu/unpacked/binaries/linux64/ShoradLaunch.so
-for mode in launch outputs sample; do
+for mode in launch outputs signals sample; do
   valgrind --tool=callgrind --callgrind-out-file=/dev/null --collect-atstart=no \
     --toggle-collect='fmi2*' target/release/examples/work "$so" "$mode" 2>&1 \
     | awk -v m="$mode" '/refs:/ { gsub(",", "", $4); printf "%-8s %6.2f million instructions in the FMU (valgrind --tool=callgrind --collect-atstart=no --toggle-collect=fmi2* target/release/examples/work %s)\n", m, $4 / 1e6, m }'
