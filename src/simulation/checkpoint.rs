@@ -185,7 +185,6 @@ impl Simulator {
         let mut sim = Simulator::new(c.params, rtol, t).map_err(|e| e.to_string())?;
         sim.inputs = inputs;
         sim.watched = super::watch::functionals(&model, &inputs);
-        sim.curved = super::watch::curved(&sim.watched);
         sim.phase = c.phase;
         sim.release_time = release;
         let h_max = sim.solver.max_step();

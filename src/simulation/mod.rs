@@ -104,8 +104,6 @@ pub struct Simulator {
     /// quantities under the present inputs.
     summary: Summary,
     watched: Functionals,
-    /// The components whose y'' the watched quantities need ([`watch::curved`]).
-    curved: [bool; STATES],
 }
 
 impl Simulator {
@@ -150,7 +148,6 @@ impl Simulator {
             keep_step: false,
             piece,
             summary,
-            curved: watch::curved(&watched),
             watched,
         })
     }
@@ -216,8 +213,9 @@ impl Simulator {
         // cut it short) the state and the equations' rate there; inside the step the
         // interpolant's.
         let (ts, ys, dys) = self.solver.step_start();
+        let curved = self.watched.curved();
         let start = if from == ts {
-            [*ys, dys, self.solver.curvature(ts, &self.curved)]
+            [*ys, dys, self.solver.curvature(ts, curved)]
         } else {
             self.solver.interpolate_jet(from)
         };
@@ -225,7 +223,7 @@ impl Simulator {
             [
                 *self.solver.y(),
                 *self.solver.derivative(),
-                self.solver.curvature(t, &self.curved),
+                self.solver.curvature(t, curved),
             ]
         } else {
             self.solver.interpolate_jet(t)
@@ -320,7 +318,6 @@ impl Simulator {
         if inputs != self.inputs {
             self.inputs = inputs;
             self.watched = functionals(&self.model, &inputs);
-            self.curved = watch::curved(&self.watched);
             self.restart_here();
             // The dynamics are unchanged but for the forcing: keep the step size.
             self.keep_step = true;

@@ -49,14 +49,43 @@ impl Watched {
     }
 }
 
-/// The watched quantities as linear functions of the state and its rate.
-pub type Functionals = [Linear<STATES>; WATCHED];
+/// The watched quantities as linear functions of the state and its rate (indexed by
+/// [`Watched`]), with the components of the state whose second derivative their slopes need
+/// (those of y' they use).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Functionals {
+    linear: [Linear<STATES>; WATCHED],
+    curved: [bool; STATES],
+}
+
+impl Functionals {
+    fn new(linear: [Linear<STATES>; WATCHED]) -> Self {
+        let mut curved = [false; STATES];
+        for k in linear.iter().flat_map(|w| w.rates()) {
+            curved[k] = true;
+        }
+        Self { linear, curved }
+    }
+    pub fn iter(&self) -> impl Iterator<Item = &Linear<STATES>> {
+        self.linear.iter()
+    }
+    pub fn curved(&self) -> &[bool; STATES] {
+        &self.curved
+    }
+}
+
+impl std::ops::Index<usize> for Functionals {
+    type Output = Linear<STATES>;
+    fn index(&self, k: usize) -> &Linear<STATES> {
+        &self.linear[k]
+    }
+}
 
 /// The quantities as linear functions of the state and its rate under `inputs`.
 pub fn functionals(model: &Model, inputs: &Inputs) -> Functionals {
     let legs = model.leg_reactions_linear(inputs);
     let leg = |(a, c): (State, f64)| Linear::new(a, State::zeros(), c);
-    Watched::ALL.map(|w| match w {
+    Functionals::new(Watched::ALL.map(|w| match w {
         Watched::StandY => Linear::state(Y_P),
         Watched::StandPhi => Linear::state(PHI_P),
         Watched::StandW => Linear::state(4 + PHI_P),
@@ -67,17 +96,7 @@ pub fn functionals(model: &Model, inputs: &Inputs) -> Functionals {
         Watched::SightAlpha => Linear::rate(4 + PHI_V),
         Watched::LegF1 => leg(legs[0]),
         Watched::LegF2 => leg(legs[1]),
-    })
-}
-
-/// The components of the state whose second derivative the quantities' slopes need (those
-/// of y' they use).
-pub fn curved(f: &Functionals) -> [bool; STATES] {
-    let mut out = [false; STATES];
-    for k in f.iter().flat_map(|w| w.rates()) {
-        out[k] = true;
-    }
-    out
+    }))
 }
 
 /// The records of every watched quantity, and the time up to which they hold.
@@ -108,19 +127,14 @@ impl Summary {
     pub fn figures(&self) -> [f64; 3 * WATCHED] {
         let mut out = [0.0; 3 * WATCHED];
         for (k, r) in self.records.iter().enumerate() {
-            out[3 * k..3 * k + 3].copy_from_slice(&[r.peak, r.time, r.last_above]);
+            out[3 * k..3 * k + 3].copy_from_slice(&r.figures());
         }
         out
     }
 
     /// The place of `figure` of quantity `w` among [`Summary::figures`].
     pub const fn slot(w: Watched, figure: Figure) -> usize {
-        3 * w as usize
-            + match figure {
-                Figure::Peak => 0,
-                Figure::PeakTime => 1,
-                Figure::Settle => 2,
-            }
+        3 * w as usize + figure as usize
     }
 
     /// Takes in one point (an event's limit, a completed Model Exchange step).

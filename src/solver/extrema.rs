@@ -150,15 +150,26 @@ pub struct Record {
     pub last_above: f64,
 }
 
-/// The figures of a record, as outputs carry them.
+/// The figures of a record, as outputs carry them, in the order of [`Record::figures`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Figure {
     /// The peak.
-    Peak,
+    Peak = 0,
     /// The first time of the peak.
-    PeakTime,
+    PeakTime = 1,
     /// The settling time.
-    Settle,
+    Settle = 2,
+}
+
+impl Record {
+    /// The record's figures, each at its place `Figure as usize`.
+    pub fn figures(&self) -> [f64; 3] {
+        let mut out = [0.0; 3];
+        out[Figure::Peak as usize] = self.peak;
+        out[Figure::PeakTime as usize] = self.time;
+        out[Figure::Settle as usize] = self.last_above;
+        out
+    }
 }
 
 /// The share of the peak that defines the settling time (5 %).
@@ -224,8 +235,8 @@ pub struct Known<'a> {
 }
 
 impl Known<'_> {
-    /// The turn in the stretch from `from` to `to`: the one located before from `from` if it
-    /// lies inside, else `locate()`.
+    /// The turn in the stretch from `from` to `to`: the one a stretch from `from` located
+    /// before, if it lies inside this one, else `locate()`.
     fn turn(&mut self, from: f64, to: f64, locate: impl FnOnce() -> f64) -> f64 {
         let Some(roots) = self.roots.as_deref_mut() else {
             return locate();
