@@ -211,7 +211,7 @@ impl fmi::Model for Launcher {
         Ok(())
     }
 
-    #[inline]
+    #[inline(always)] // into the entry point of every step
     fn step(
         &mut self,
         to: f64,

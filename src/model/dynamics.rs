@@ -245,6 +245,7 @@ impl Model {
     /// q̈ in the given phase, and the stop reaction R = M₄·q̈ − f₄ while held [eq:held]. In the
     /// tube all four coordinates are free [eq:in-tube]; after the exit the missile has no mass
     /// (see `configuration`) and x_r is frozen [eq:exited].
+    #[inline]
     pub fn accelerations(
         &self,
         t: impl Into<Instant>,
@@ -258,6 +259,17 @@ impl Model {
                 stop_reaction: 0.0,
             });
         }
+        self.accelerations_in_tube(t.into(), x, phase, inp)
+    }
+
+    /// [`Model::accelerations`] before the exit, from the general assembly.
+    fn accelerations_in_tube(
+        &self,
+        t: Instant,
+        x: &State,
+        phase: Phase,
+        inp: &Inputs,
+    ) -> Option<Accelerations> {
         let eq = self.equations(t, x, phase, inp);
         let frozen = phase.frozen();
         let qdd = eq.solve(frozen)?;
@@ -275,6 +287,7 @@ impl Model {
     /// M = [[m_p + m_v, −m_v h s, 0], [−m_v h s, J_p + m_v h², 0], [0, 0, J_v]],
     /// f = [−(m_p + m_v) g + m_v h ω² c − S₁ − S₂, m_v g h s − l₁ S₁ + l₂ S₂ + S₃, −S₃].
     /// (tests/physics.rs holds it to the general assembly.)
+    #[inline]
     pub fn exited_accelerations(&self, x: &State, inp: &Inputs) -> Option<Vector4<f64>> {
         self.exited_dynamics(x, inp).map(|(qdd, _)| qdd)
     }
