@@ -112,6 +112,7 @@ impl Outputs {
 
 impl Model {
     /// The outputs at (t, x) in `phase`; `exit` holds the exit values once the missile has left.
+    #[inline]
     pub fn outputs(
         &self,
         t: impl Into<Instant>,
@@ -156,6 +157,7 @@ impl Model {
     }
 
     /// The outputs from the state, its accelerations, the legs' reactions and the motor.
+    #[inline]
     fn assemble(
         &self,
         x: &State,

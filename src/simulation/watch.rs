@@ -279,6 +279,7 @@ pub struct StepBounds {
 
 impl StepBounds {
     /// The bounds for the step `key` of `dense` under functionals `f`, made if not held.
+    #[inline]
     pub fn for_step(
         &mut self,
         key: (f64, f64, u64, Inputs),
@@ -286,25 +287,33 @@ impl StepBounds {
         dense: &dyn Dense<STATES>,
     ) {
         if self.key != Some(key) {
-            let mut y = Components::new(dense);
-            for (k, w) in f.iter().enumerate() {
-                let f = w.along(&mut y);
-                self.abs[k] = (f.poly.lower_bound(), f.poly.bound());
-                self.along[k] = f;
-            }
-            self.key = Some(key);
-            self.roots = [Roots::default(); WATCHED];
-            self.settled_for = None;
+            self.make(key, f, dense);
         }
+    }
+
+    fn make(&mut self, key: (f64, f64, u64, Inputs), f: &Functionals, dense: &dyn Dense<STATES>) {
+        let mut y = Components::new(dense);
+        for (k, w) in f.iter().enumerate() {
+            let f = w.along(&mut y);
+            self.abs[k] = (f.poly.lower_bound(), f.poly.bound());
+            self.along[k] = f;
+        }
+        self.key = Some(key);
+        self.roots = [Roots::default(); WATCHED];
+        self.settled_for = None;
     }
 
     /// Classifies each quantity for reads inside the step from the records `start` at its
     /// start ([`Summary::settle_by_bounds`]), unless done for these records.
+    #[inline]
     pub fn classify(&mut self, start: &Summary) {
         let peaks = start.records.map(|r| r.peak);
-        if self.settled_for == Some(peaks) {
-            return;
+        if self.settled_for != Some(peaks) {
+            self.classify_for(start, peaks);
         }
+    }
+
+    fn classify_for(&mut self, start: &Summary, peaks: [f64; WATCHED]) {
         (self.above, self.above_if, self.open) = Default::default();
         for (k, r) in start.records.iter().enumerate() {
             let (lo, hi) = self.abs[k];
