@@ -44,18 +44,17 @@ pub struct CoSimOptions {
 /// retry, e.g. with a smaller step) instead of returning OK with them.
 pub(crate) fn finite(what: &str, values: &[f64]) -> Result<()> {
     // v - v is 0 for a finite v and NaN otherwise: one subtraction and one addition a value,
-    // in four independent sums (which the compiler keeps in vector registers).
+    // in two independent sums (one vector register).
     #[allow(clippy::eq_op)] // the point: NaN for inf and NaN, 0 for every finite number
     let probe = {
-        let mut sums = [0.0; 4];
-        let chunks = values.chunks_exact(4);
+        let mut sums = [0.0; 2];
+        let chunks = values.chunks_exact(2);
         let rest: f64 = chunks.remainder().iter().map(|v| v - v).sum();
         for c in chunks {
-            for (s, v) in sums.iter_mut().zip(c) {
-                *s += v - v;
-            }
+            sums[0] += c[0] - c[0];
+            sums[1] += c[1] - c[1];
         }
-        sums.iter().sum::<f64>() + rest
+        sums[0] + sums[1] + rest
     };
     if probe == 0.0 {
         return Ok(());
@@ -279,5 +278,28 @@ impl<M: Model> Instance<M> {
 
     pub fn last_successful_time(&self) -> f64 {
         self.time
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::finite;
+
+    /// A NaN or an infinity anywhere (in the paired sums or the remainder) is refused, naming
+    /// its place; finite values of any size pass (their v − v is exactly 0).
+    #[test]
+    fn the_finiteness_probe_finds_every_non_finite_value() {
+        for n in 0..12 {
+            let ok: Vec<f64> = (0..n).map(|i| (i as f64 - 5.0) * 1e300).collect();
+            assert!(finite("v", &ok).is_ok(), "{ok:?}");
+            for i in 0..n {
+                for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                    let mut v = ok.clone();
+                    v[i] = bad;
+                    let e = finite("v", &v).expect_err("refused");
+                    assert!(e.message().contains(&format!("v[{i}]")), "{}", e.message());
+                }
+            }
+        }
     }
 }
