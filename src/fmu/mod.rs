@@ -179,10 +179,8 @@ impl fmi::Model for Launcher {
     }
 
     fn get_int32(&mut self, vr: u32) -> FmiResult<i32> {
-        match Self::var(vr)?.access {
-            Access::Integer(get) => Ok(get(&self.outputs()?)),
-            _ => Err(format!("value reference {vr} is not an Int32").into()),
-        }
+        Self::var(vr)?;
+        Ok(self.read_int32(vr)?)
     }
 
     fn set_int32(&mut self, vr: u32, _value: i32) -> FmiResult<()> {

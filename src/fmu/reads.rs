@@ -6,7 +6,7 @@
 
 use super::variables::{Access, STATE_OF, VARIABLES};
 use super::Launcher;
-use crate::model::{Inputs, Outputs, State};
+use crate::model::{Inputs, State};
 use crate::simulation::watch::Summary;
 use crate::simulation::{Simulator, StepBounds};
 
@@ -18,7 +18,8 @@ const SUMMARY: u8 = 8;
 
 const COUNT: usize = VARIABLES.len();
 
-/// Each variable's part, from the table (Int32 variables belong to none).
+/// Each variable's part, from the table (Int32 variables belong to none: a Float64 read
+/// refuses them; their values are made with the outputs, [`INTEGER_VRS`]).
 static PART: [u8; COUNT] = {
     let mut part = [0; COUNT];
     let mut i = 0;
@@ -63,6 +64,33 @@ const fn members<const N: usize>(part: u8) -> [usize; N] {
 
 static SETUP_VRS: [usize; count(SETUP)] = members(SETUP);
 static OUTPUT_VRS: [usize; count(OUTPUTS)] = members(OUTPUTS);
+
+/// How many Int32 variables the table has.
+const INTEGERS: usize = {
+    let (mut n, mut i) = (0, 0);
+    while i < COUNT {
+        if let Access::Integer(_) = VARIABLES[i].access {
+            n += 1;
+        }
+        i += 1;
+    }
+    n
+};
+
+/// The value references of the Int32 variables (outputs, made with the outputs part and kept
+/// in the point's table as exact f64 values).
+static INTEGER_VRS: [usize; INTEGERS] = {
+    let mut out = [0; INTEGERS];
+    let (mut n, mut i) = (0, 0);
+    while i < COUNT {
+        if let Access::Integer(_) = VARIABLES[i].access {
+            out[n] = i;
+            n += 1;
+        }
+        i += 1;
+    }
+    out
+};
 /// Each summary output's value reference and its place among the summary's figures.
 static SUMMARY_SLOTS: [(usize, usize); count(SUMMARY)] = {
     let vrs: [usize; count(SUMMARY)] = members(SUMMARY);
@@ -132,16 +160,17 @@ impl Launcher {
         }
     }
 
-    /// The outputs now, for the Int32 outputs (made for each such read: the Real ones, read
-    /// at every point, take theirs from the outputs part).
-    pub(super) fn outputs(&self) -> Result<Outputs, String> {
-        match &self.sim {
-            Some(sim) => Ok(sim.outputs()),
-            None => Ok(self.setup_simulator()?.outputs()),
+    /// The value of the Int32 variable `vr`, from the outputs part.
+    pub(super) fn read_int32(&mut self, vr: u32) -> Result<i32, String> {
+        if !INTEGER_VRS.contains(&(vr as usize)) {
+            return Err(format!("value reference {vr} is not an Int32"));
         }
+        self.make(OUTPUTS)?;
+        Ok(self.point.values[vr as usize] as i32)
     }
 
     /// Makes the parts of `need` not yet made.
+    #[inline(always)] // into the cold path of a read: one call a part
     fn make(&mut self, need: u8) -> Result<(), String> {
         let missing = need & !self.point.made;
         if missing == 0 {
@@ -196,6 +225,11 @@ fn make_from(sim: &Simulator, inputs: &Inputs, point: &mut Point, missing: u8) {
             for &i in &OUTPUT_VRS {
                 if let Access::Real(get) = VARIABLES[i].access {
                     point.values[i] = get(&o);
+                }
+            }
+            for &i in &INTEGER_VRS {
+                if let Access::Integer(get) = VARIABLES[i].access {
+                    point.values[i] = f64::from(get(&o));
                 }
             }
         }

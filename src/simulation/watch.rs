@@ -119,10 +119,6 @@ impl Summary {
         }
     }
 
-    pub fn get(&self, w: Watched) -> &Record {
-        &self.records[w as usize]
-    }
-
     /// Every figure of every record, at the places [`Summary::slot`] gives.
     pub fn figures(&self) -> [f64; 3 * WATCHED] {
         let mut out = [0.0; 3 * WATCHED];
