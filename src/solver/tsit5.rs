@@ -135,6 +135,8 @@ const SAFETY: f64 = 0.9;
 const FAC_MIN: f64 = 0.2;
 const FAC_MAX: f64 = 10.0;
 const BETA: f64 = 0.04;
+/// The controller's memory after a restart, and its floor.
+const ERR_OLD_START: f64 = 1e-4;
 const EXPO: f64 = 0.2 - BETA * 0.75;
 
 /// The integrator's whole state, plain data: copying it copies the integration.
@@ -156,7 +158,9 @@ pub struct Tsit5<const N: usize> {
     /// The end of the last accepted step (its start after a restart).
     t_end: f64,
     dense: [SVector<f64, N>; 8],
+    /// The controller's memory, and its logarithm (kept with it: one logarithm a step).
     err_old: f64,
+    ln_err_old: f64,
     /// The largest step allowed.
     h_max: f64,
     /// Per-component scale of the absolute tolerance (the components' nominal magnitudes).
@@ -187,7 +191,8 @@ impl<const N: usize> Tsit5<N> {
                 SVector::zeros(),
                 SVector::zeros(),
             ],
-            err_old: 1e-4,
+            err_old: ERR_OLD_START,
+            ln_err_old: ERR_OLD_START.ln(),
             h_max: f64::INFINITY,
             scale: SVector::repeat(1.0),
             stats: Stats::default(),
@@ -263,7 +268,12 @@ impl<const N: usize> Tsit5<N> {
             SVector::zeros(),
             SVector::zeros(),
         ];
-        self.err_old = 1e-4;
+        self.set_err_old(ERR_OLD_START);
+    }
+
+    fn set_err_old(&mut self, err_old: f64) {
+        self.err_old = err_old;
+        self.ln_err_old = err_old.ln();
     }
 
     fn weight(&self, i: usize, a: f64, b: f64) -> f64 {
@@ -388,10 +398,16 @@ impl<const N: usize> Tsit5<N> {
             }
             if err <= 1.0 {
                 // err^EXPO / err_old^BETA, as one exponential (err = 0 gives 0, as powf).
-                let fac = (EXPO * err.ln() - BETA * self.err_old.ln()).exp() / SAFETY;
+                let ln_err = err.ln();
+                let fac = (EXPO * ln_err - BETA * self.ln_err_old).exp() / SAFETY;
                 let fac = fac.clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
                 let h_next = h / fac;
-                self.err_old = err.max(1e-4);
+                if err >= ERR_OLD_START {
+                    // The logarithm of the new memory is the one just taken.
+                    (self.err_old, self.ln_err_old) = (err, ln_err);
+                } else {
+                    self.set_err_old(ERR_OLD_START);
+                }
                 self.accept(t, y, k1, h, t_new, &trial);
                 // After a step shortened to land on t_stop, keep the longer proposal.
                 self.h = if last { h_next.max(self.h) } else { h_next }.min(self.h_max);
@@ -474,7 +490,7 @@ impl<const N: usize> Tsit5<N> {
             self.accept(t, y, k1, r.h_used, r.t_new, &trial);
         }
         self.h = r.h_next;
-        self.err_old = r.err_old;
+        self.set_err_old(r.err_old);
         Ok(())
     }
 
