@@ -827,6 +827,50 @@ fn instantiate_refuses_wrong_guid_type_and_callbacks() {
 }
 
 /// Needs the model to panic or go non-finite on demand: `--features fault-injection`.
+/// A step the FMU discards leaves the state where the last step ended, also where that point
+/// lies inside a solver step (its state made from the dense output only when needed): the
+/// states read before the discarded step are read after it, as another instance that never
+/// failed has them.
+#[cfg(feature = "fault-injection")]
+#[test]
+fn a_discarded_step_leaves_the_state_of_the_last_point() {
+    use shorad_launch::fmu::faults;
+    let names = [
+        "stand.y",
+        "stand.phi",
+        "sight.phi",
+        "missile.x",
+        "stand.v",
+        "stand.w",
+        "sight.w",
+        "missile.v",
+    ];
+    let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+    let read = |c: fmi2Component| {
+        let mut out = [0.0; 8];
+        // SAFETY: 8 references and 8 writable elements.
+        let status = unsafe { ffi::get_real::<L>(c, vrs.as_ptr(), 8, out.as_mut_ptr()) };
+        assert_eq!(status, fmi2OK);
+        out
+    };
+    let log = Log::new();
+    for end in [0.0123, 0.3, 1.7] {
+        let (c, other) = (ready(&log, None), ready(&log, None));
+        assert_eq!(do_step(c, 0.0, end), fmi2OK);
+        assert_eq!(do_step(other, 0.0, end), fmi2OK);
+        faults::inject(faults::NON_FINITE);
+        assert_eq!(do_step(c, end, 0.25), fmi2Discard);
+        let mut t = [0.0];
+        // SAFETY: one writable element.
+        let status =
+            unsafe { ffi::get_real_status::<L>(c, fmi2LastSuccessfulTime, t.as_mut_ptr()) };
+        assert_eq!((status, t[0]), (fmi2OK, end));
+        assert_eq!(read(c), read(other), "after the discarded step from {end}");
+        free(c);
+        free(other);
+    }
+}
+
 #[cfg(feature = "fault-injection")]
 #[test]
 fn panics_and_non_finite_states_are_caught() {

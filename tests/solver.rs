@@ -225,3 +225,40 @@ fn events_in_either_direction() {
     assert_eq!(times.len(), 2, "{times:?}");
     assert!((times[0] - PI / 6.0).abs() < 1e-10 && (times[1] - 5.0 * PI / 6.0).abs() < 1e-10);
 }
+
+/// The step kept by `keep_previous` interpolates as the exact solution does inside it (x =
+/// sin t), after the solver has taken the next step; without the request nothing is kept.
+#[test]
+fn the_kept_step_interpolates_the_step_before_the_last() {
+    let y0 = V2::new(0.0, 1.0);
+    let mut s = Tsit5::new(tol(1e-8), 0.0, y0);
+    s.restart(&Oscillator, 0.0, y0);
+    s.step(&Oscillator, f64::INFINITY).unwrap();
+    let (t0, t1) = s.last_step();
+    assert!(s.interpolate_kept(t0).is_none(), "nothing asked to be kept");
+    s.keep_previous();
+    s.step(&Oscillator, f64::INFINITY).unwrap();
+    assert_eq!(
+        s.last_step().0,
+        t1,
+        "a second step from the end of the first"
+    );
+    for k in 0..=10 {
+        let t = t0 + (t1 - t0) * k as f64 / 10.0;
+        let y = s.interpolate_kept(t).expect("the first step was kept");
+        assert!(
+            (y[0] - t.sin()).abs() < 1e-8,
+            "x({t}) = {} vs {}",
+            y[0],
+            t.sin()
+        );
+        assert!(
+            (y[1] - t.cos()).abs() < 1e-8,
+            "x'({t}) = {} vs {}",
+            y[1],
+            t.cos()
+        );
+    }
+    s.step(&Oscillator, f64::INFINITY).unwrap();
+    assert!(s.interpolate_kept(t1).is_some(), "kept until asked again");
+}

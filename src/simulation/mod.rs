@@ -273,6 +273,14 @@ impl Simulator {
         }
     }
 
+    /// The state at `t`, inside the step the solver kept when it stepped on from it.
+    #[cold]
+    fn kept_state(&self) -> State {
+        self.solver
+            .interpolate_kept(self.t)
+            .expect("a step left with the state to its dense output is kept")
+    }
+
     /// Makes the state at `t` if it was left to the dense output.
     fn materialize(&mut self) {
         if self.x_lazy {
@@ -476,6 +484,9 @@ impl Simulator {
         }
         let mut t_out = t_out;
         let mut reached = Advance::Reached;
+        // The state at the communication point, left to the dense output of a step the
+        // solver has since left: the step it kept (see below).
+        let mut on_kept = false;
         for _ in 0..MAX_STEPS_PER_CALL {
             // A breakpoint or an event the solver has reached: take it once we are there.
             if let Some((index, te)) = self.pending {
@@ -486,6 +497,7 @@ impl Simulator {
                 self.t = te;
                 self.x = *self.solver.y();
                 self.x_lazy = false;
+                on_kept = false;
                 self.watch_to(te);
                 self.pending = None;
                 self.needs_restart = true;
@@ -518,8 +530,16 @@ impl Simulator {
             }
             // The rest of the last step lies before t_out: take it in before the next step.
             self.watch_to(self.solver.t());
-            // The state at the communication point stays if the step fails.
-            self.materialize();
+            // The state at the communication point stays if the step fails: left to the
+            // dense output, it is made only if needed (from the same step: the step kept,
+            // once the solver has left it; a failed step leaves the last one in place).
+            if on_kept {
+                self.x = self.kept_state();
+                on_kept = false;
+            }
+            if self.x_lazy {
+                self.solver.keep_previous();
+            }
             let hard = self.next_breakpoint_after(self.solver.t());
             let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
             let mut g = self.g;
@@ -529,9 +549,13 @@ impl Simulator {
                 Ok(None) => {}
                 Err(e) => {
                     // The state at the last communication point stays; restart from it.
+                    self.materialize();
                     self.needs_restart = true;
                     return Err(e);
                 }
+            }
+            if self.x_lazy {
+                (self.x_lazy, on_kept) = (false, true);
             }
             self.g = g;
             if reached == Advance::Reached {
@@ -545,6 +569,9 @@ impl Simulator {
                     reached = Advance::Requested(t_out);
                 }
             }
+        }
+        if on_kept {
+            self.x = self.kept_state();
         }
         self.needs_restart = true;
         Err(SolverError::TooManySteps {

@@ -91,6 +91,26 @@ where
     ]
 }
 
+/// The dense output of a step from `t_prev` of length `h_prev` (none if 0) at `t`.
+fn interpolate_on<const N: usize>(
+    t_prev: f64,
+    h_prev: f64,
+    d: &[SVector<f64, N>; 8],
+    t: f64,
+) -> SVector<f64, N> {
+    if h_prev == 0.0 {
+        return d[0];
+    }
+    let b = dense_weights((t - t_prev) / h_prev);
+    d[0] + b[0] * d[1]
+        + b[1] * d[2]
+        + b[2] * d[3]
+        + b[3] * d[4]
+        + b[4] * d[5]
+        + b[5] * d[6]
+        + b[6] * d[7]
+}
+
 /// A number with its first two derivatives (v, v', v''), for the weights' derivatives.
 #[derive(Clone, Copy, Debug)]
 struct Jet(f64, f64, f64);
@@ -161,6 +181,13 @@ pub struct Tsit5<const N: usize> {
     /// The controller's memory, and its logarithm (kept with it: one logarithm a step).
     err_old: f64,
     ln_err_old: f64,
+    /// The step before the last (its start, length and dense output), kept by the next
+    /// accepted step when asked to (`keep_previous`): for a point inside it whose state was
+    /// left to its dense output.
+    #[serde(skip)]
+    kept: Option<(f64, f64, [SVector<f64, N>; 8])>,
+    #[serde(skip)]
+    keep_next: bool,
     /// The largest step allowed.
     h_max: f64,
     /// Per-component scale of the absolute tolerance (the components' nominal magnitudes).
@@ -193,6 +220,8 @@ impl<const N: usize> Tsit5<N> {
             ],
             err_old: ERR_OLD_START,
             ln_err_old: ERR_OLD_START.ln(),
+            kept: None,
+            keep_next: false,
             h_max: f64::INFINITY,
             scale: SVector::repeat(1.0),
             stats: Stats::default(),
@@ -269,6 +298,7 @@ impl<const N: usize> Tsit5<N> {
             SVector::zeros(),
         ];
         self.set_err_old(ERR_OLD_START);
+        (self.kept, self.keep_next) = (None, false);
     }
 
     fn set_err_old(&mut self, err_old: f64) {
@@ -431,6 +461,10 @@ impl<const N: usize> Tsit5<N> {
         trial: &Trial<N>,
     ) {
         let k = &trial.k;
+        if self.keep_next {
+            self.kept = Some((self.t_prev, self.h_prev, self.dense));
+            self.keep_next = false;
+        }
         self.dense = [
             y,
             h * k1,
@@ -514,18 +548,20 @@ impl<const N: usize> Tsit5<N> {
 
     /// The dense-output solution at `t` within the last accepted step.
     pub fn interpolate(&self, t: f64) -> SVector<f64, N> {
-        if self.h_prev == 0.0 {
-            return self.dense[0];
-        }
-        let b = dense_weights((t - self.t_prev) / self.h_prev);
-        let d = &self.dense;
-        d[0] + b[0] * d[1]
-            + b[1] * d[2]
-            + b[2] * d[3]
-            + b[3] * d[4]
-            + b[4] * d[5]
-            + b[5] * d[6]
-            + b[6] * d[7]
+        interpolate_on(self.t_prev, self.h_prev, &self.dense, t)
+    }
+
+    /// Asks the next accepted step to keep the dense output of the last one.
+    pub fn keep_previous(&mut self) {
+        (self.kept, self.keep_next) = (None, true);
+    }
+
+    /// The dense-output solution at `t` within the step kept by `keep_previous` (the step
+    /// before the last), if one was kept.
+    pub fn interpolate_kept(&self, t: f64) -> Option<SVector<f64, N>> {
+        self.kept
+            .as_ref()
+            .map(|(t_prev, h_prev, dense)| interpolate_on(*t_prev, *h_prev, dense, t))
     }
 
     /// The last step's dense output at `t` with its first two time derivatives: (y, y', y'').
