@@ -204,11 +204,7 @@ impl<M: Model> Instance<M> {
                 );
             }
         }
-        self.experiment = Experiment {
-            tolerance,
-            start,
-            stop,
-        };
+        self.experiment = Experiment::new(tolerance, start, stop);
         Ok(())
     }
 
@@ -244,7 +240,7 @@ impl<M: Model> Instance<M> {
         if !t.is_finite() {
             return Err(format!("currentCommunicationPoint {t} is not finite").into());
         }
-        if !(h > 0.0 && h < f64::INFINITY) {
+        if !(h > 0.0 && h <= f64::MAX) {
             return Err(format!("communicationStepSize {h} is not finite and > 0").into());
         }
         let slack = 1e-12 * self.time.abs().max(1.0);
@@ -256,12 +252,16 @@ impl<M: Model> Instance<M> {
             .into());
         }
         let end = t + h;
-        if let Some(stop) = self.experiment.stop {
-            if end > stop + 1e-12 * stop.abs().max(1.0) {
-                return Err(format!("the step to {end} passes the stop time {stop}").into());
-            }
+        if end > self.experiment.stop_limit {
+            return Err(self.past_stop(end));
         }
         Ok(end)
+    }
+
+    #[cold]
+    fn past_stop(&self, end: f64) -> FmiError {
+        let stop = self.experiment.stop.unwrap_or(f64::INFINITY);
+        format!("the step to {end} passes the stop time {stop}").into()
     }
 
     /// Logs a step that stopped short of its end with Discard.

@@ -13,15 +13,26 @@ pub struct Experiment {
     pub tolerance: Option<f64>,
     pub start: f64,
     pub stop: Option<f64>,
+    /// The latest end a step may have: the stop time with a relative slack of 1e-12 (+inf
+    /// without one), made once here for the check of every step.
+    pub(crate) stop_limit: f64,
+}
+
+impl Experiment {
+    pub fn new(tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Self {
+        let stop_limit = stop.map_or(f64::INFINITY, |s| s + 1e-12 * s.abs().max(1.0));
+        Self {
+            tolerance,
+            start,
+            stop,
+            stop_limit,
+        }
+    }
 }
 
 impl Default for Experiment {
     fn default() -> Self {
-        Self {
-            tolerance: None,
-            start: 0.0,
-            stop: None,
-        }
+        Self::new(None, 0.0, None)
     }
 }
 

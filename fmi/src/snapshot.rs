@@ -208,11 +208,7 @@ pub fn decode<M: Model>(rules: &Rules, bytes: &[u8]) -> FmiResult<Snapshot<M>> {
     let snapshot = Snapshot {
         interface,
         state,
-        experiment: Experiment {
-            tolerance,
-            start,
-            stop,
-        },
+        experiment: Experiment::new(tolerance, start, stop),
         time,
         model,
     };
