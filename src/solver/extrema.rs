@@ -26,8 +26,14 @@ pub struct Linear<const N: usize> {
 enum Shape {
     State(usize),
     Rate(usize),
+    /// c + a·y with at most `SPARSE` components of a not zero (the rest padding: zero
+    /// coefficients on component 0).
+    Sparse([usize; SPARSE], [f64; SPARSE]),
     General,
 }
+
+/// The most components a [`Shape::Sparse`] quantity has.
+const SPARSE: usize = 4;
 
 impl<const N: usize> Linear<N> {
     pub fn new(a: SVector<f64, N>, b: SVector<f64, N>, c: f64) -> Self {
@@ -47,6 +53,13 @@ impl<const N: usize> Linear<N> {
         let shape = match (na, nb) {
             (1, 0) if a[ka] == 1.0 && c == 0.0 => Shape::State(ka),
             (0, 1) if b[kb] == 1.0 && c == 0.0 => Shape::Rate(kb),
+            (..=SPARSE, 0) => {
+                let (mut idx, mut coef) = ([0; SPARSE], [0.0; SPARSE]);
+                for (j, &(k, _)) in nonzero[..na].iter().enumerate() {
+                    (idx[j], coef[j]) = (k, a[k]);
+                }
+                Shape::Sparse(idx, coef)
+            }
             _ => Shape::General,
         };
         Self {
@@ -76,6 +89,7 @@ impl<const N: usize> Linear<N> {
         match self.shape {
             Shape::State(k) => y[k],
             Shape::Rate(k) => dy[k],
+            Shape::Sparse(idx, coef) => self.c + sparse_dot(&idx, &coef, y),
             Shape::General => self.c + self.a.dot(y) + self.b.dot(dy),
         }
     }
@@ -90,7 +104,10 @@ impl<const N: usize> Linear<N> {
         match self.shape {
             Shape::State(k) => (y[k], dy[k]),
             Shape::Rate(k) => (dy[k], ddy[k]),
-            Shape::General if self.nb == 0 => (self.c + self.a.dot(y), self.a.dot(dy)),
+            Shape::Sparse(idx, coef) => (
+                self.c + sparse_dot(&idx, &coef, y),
+                sparse_dot(&idx, &coef, dy),
+            ),
             Shape::General => (
                 self.c + self.a.dot(y) + self.b.dot(dy),
                 self.a.dot(dy) + self.b.dot(ddy),
@@ -115,7 +132,7 @@ impl<const N: usize> Linear<N> {
                 p.add_scaled(1.0 / c.h, &c.poly.derivative());
                 return Along { poly: p, ..*c };
             }
-            Shape::General => {}
+            Shape::Sparse(..) | Shape::General => {}
         }
         let mut p = Poly::default();
         p.0[0] = self.c;
@@ -132,6 +149,16 @@ impl<const N: usize> Linear<N> {
         }
         Along { t0, h, poly: p }
     }
+}
+
+/// Σ coef_j · y[idx_j].
+#[inline(always)]
+fn sparse_dot<const N: usize>(
+    idx: &[usize; SPARSE],
+    coef: &[f64; SPARSE],
+    y: &SVector<f64, N>,
+) -> f64 {
+    (coef[0] * y[idx[0]] + coef[1] * y[idx[1]]) + (coef[2] * y[idx[2]] + coef[3] * y[idx[3]])
 }
 
 /// What is tracked of a quantity: the largest |f|, or the largest f.
