@@ -436,11 +436,14 @@ impl Record {
     /// records. The turn's value is at most the bound of |f| on the step: at most 0.99 of
     /// the peak, it neither sets a new peak nor calls for the exact rate there, and the
     /// settling depends on it only if |f1| lies inside the band and the bound does not.
+    /// (The coarse bound Σ |c_j| first, which settles most turns; the Bernstein one where it
+    /// does not.)
     fn turn_matters(&self, m: Measure, f: &Along, f0: f64, f1: f64) -> bool {
-        let bound = f.poly.bound();
         let peak = self.peak.max(measured(m, f0)).max(measured(m, f1));
         let band = SETTLING_SHARE * peak.abs();
-        !(bound <= 0.99 * self.peak && (f1.abs() >= band || bound < band))
+        let matters =
+            |bound: f64| !(bound <= 0.99 * self.peak && (f1.abs() >= band || bound < band));
+        matters(f.poly.coarse_bound()) && matters(f.poly.bound())
     }
 
     /// Settling on one monotone piece from a to b: the last time |f| is at or above `band`

@@ -31,14 +31,50 @@ impl Poly {
             .fold(0.0, |acc, j| acc * s + j as f64 * self.0[j])
     }
 
-    /// A lower bound of |p(s)| for s in [0, 1]: |c[0]| − Σ_{j≥1} |c[j]| (negative when none).
-    pub fn lower_bound(&self) -> f64 {
-        self.0[0].abs() - self.0[1..].iter().map(|c| c.abs()).sum::<f64>()
+    /// p's coefficients in the Bernstein basis of degree 4 on [0, 1]: p(s) = Σ β_j C(4, j)
+    /// s^j (1 − s)^(4−j), so that p lies between the least and the largest β_j there (the
+    /// convex hull property), with a margin for their rounding (a few ulps of Σ |c_j|).
+    fn bernstein(&self) -> ([f64; TERMS], f64) {
+        let [c0, c1, c2, c3, c4] = self.0;
+        let beta = [
+            c0,
+            c0 + 0.25 * c1,
+            c0 + 0.5 * c1 + c2 / 6.0,
+            c0 + 0.75 * c1 + 0.5 * c2 + 0.25 * c3,
+            c0 + c1 + c2 + c3 + c4,
+        ];
+        let margin = 16.0 * f64::EPSILON * self.0.iter().map(|c| c.abs()).sum::<f64>();
+        (beta, margin)
     }
 
-    /// A bound of |p(s)| for s in [0, 1]: Σ |c[j]|.
-    pub fn bound(&self) -> f64 {
+    /// A lower bound of |p(s)| for s in [0, 1]: the least |β_j| less the margin where all
+    /// Bernstein coefficients have one sign (negative when they do not).
+    pub fn lower_bound(&self) -> f64 {
+        let (beta, margin) = self.bernstein();
+        let (lo, hi) = beta
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), b| {
+                (lo.min(*b), hi.max(*b))
+            });
+        if lo > 0.0 {
+            lo - margin
+        } else if hi < 0.0 {
+            -hi - margin
+        } else {
+            -1.0
+        }
+    }
+
+    /// A coarser bound of |p(s)| for s in [0, 1], cheaper: Σ |c_j|.
+    pub fn coarse_bound(&self) -> f64 {
         self.0.iter().map(|c| c.abs()).sum()
+    }
+
+    /// A bound of |p(s)| for s in [0, 1]: the largest |β_j| and the margin (never above
+    /// Σ |c_j|, up to the margin).
+    pub fn bound(&self) -> f64 {
+        let (beta, margin) = self.bernstein();
+        beta.iter().fold(0.0, |m: f64, b| m.max(b.abs())) + margin
     }
 
     /// self += k · q, in place.
@@ -166,6 +202,48 @@ mod tests {
         assert_eq!(p.slope(3.0), 7.0);
         assert_eq!(p.derivative().value(3.0), 7.0);
         assert_eq!((2.0 * p - p).value(0.5), p.value(0.5));
+    }
+
+    /// The bounds of |p| on [0, 1] hold at 10,001 points of random quartics and are not looser
+    /// than the monomial ones (Σ |c_j|, |c_0| − Σ_{j≥1} |c_j|); the upper one is within a
+    /// factor 3 of the sampled largest |p|, on average within 15 % (Σ |c_j|: about 2.4).
+    #[test]
+    fn bounds_enclose_the_polynomial() {
+        let mut seed = 11u64;
+        let mut uniform = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut worst, mut mean_b, mut mean_sum) = (0.0f64, 0.0, 0.0);
+        for n in 0..2000 {
+            let scale = if n % 2 == 0 { 1e-6 } else { 3e3 };
+            let p = Poly([(); TERMS].map(|_| scale * (uniform() - 0.5)));
+            // A third of them offset so that |p| keeps away from zero.
+            let p = if n % 3 == 0 { p + 2.0 * scale } else { p };
+            let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+            for i in 0..=10_000 {
+                let v = p.value(i as f64 / 10_000.0).abs();
+                (lo, hi) = (lo.min(v), hi.max(v));
+            }
+            let sum: f64 = p.0.iter().map(|c| c.abs()).sum();
+            let (b, l) = (p.bound(), p.lower_bound());
+            assert!(
+                b >= hi && b <= sum * (1.0 + 1e-12),
+                "{p:?}: {b} vs {hi}, {sum}"
+            );
+            assert!(l <= lo, "{p:?}: {l} vs {lo}");
+            let monomial = p.0[0].abs() - (sum - p.0[0].abs());
+            assert!(monomial <= 0.0 || l >= monomial - 1e-12 * sum, "{p:?}: {l}");
+            (worst, mean_b, mean_sum) = (worst.max(b / hi), mean_b + b / hi, mean_sum + sum / hi);
+        }
+        let (mean_b, mean_sum) = (mean_b / 2000.0, mean_sum / 2000.0);
+        println!(
+            "bound / largest |p|: worst {worst:.3}, mean {mean_b:.3} (monomial {mean_sum:.3})"
+        );
+        assert!(worst <= 3.0 && mean_b <= 1.15, "{worst} {mean_b}");
+        assert!(mean_b <= 0.8 * mean_sum, "{mean_b} vs {mean_sum}");
     }
 
     /// Roots of (s − r)·q(s), q without a root in [0, 1], found to the tolerance with the
