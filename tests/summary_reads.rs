@@ -1,12 +1,14 @@
 //! The summary outputs read at a communication point inside a solver step: the route that
 //! settles quantities by their bounds over the step and takes the others in on their
-//! polynomials (`Simulator::summary_with`) gives the records of the pass over the dense
+//! polynomials (`Simulator::summary_figures_with`) gives the records of the pass over the dense
 //! output through the state (`Simulator::summary`) to rounding: peaks to 1e-12 of their size,
 //! their times and the settling times to 1e-9 s, at every point of launches in several
 //! parameter corners and under ground inputs.
 
 use shorad_launch::model::{Inputs, Params};
+use shorad_launch::simulation::watch::{Summary, Watched, WATCHED};
 use shorad_launch::simulation::{Simulator, StepBounds};
+use shorad_launch::solver::extrema::Figure;
 
 fn compare(params: Params, inputs: Inputs, rtol: f64) -> usize {
     let mut sim = Simulator::new(params, rtol, 0.0).expect("a valid launcher");
@@ -17,22 +19,27 @@ fn compare(params: Params, inputs: Inputs, rtol: f64) -> usize {
         let t = k as f64 * 1e-3;
         sim.advance_to(t).expect("the launch integrates");
         let exact = sim.summary();
-        let fast = sim.summary_with(&mut bounds);
-        assert_eq!(fast.until, exact.until, "t = {t}");
-        for (k, (a, b)) in fast.records.iter().zip(&exact.records).enumerate() {
+        let mut fast = [0.0; 3 * WATCHED];
+        sim.summary_figures_with(&mut bounds, &mut fast);
+        for (k, (w, b)) in Watched::ALL.iter().zip(&exact.records).enumerate() {
+            let figure = |f: Figure| fast[Summary::slot(*w, f)];
+            let (peak, time, last_above) = (
+                figure(Figure::Peak),
+                figure(Figure::PeakTime),
+                figure(Figure::Settle),
+            );
             assert!(
-                (a.peak - b.peak).abs() <= 1e-12 * (1.0 + b.peak.abs()),
-                "t = {t}, quantity {k}: peak {} vs {}",
-                a.peak,
+                (peak - b.peak).abs() <= 1e-12 * (1.0 + b.peak.abs()),
+                "t = {t}, quantity {k}: peak {peak} vs {}",
                 b.peak
             );
             assert!(
-                (a.time - b.time).abs() <= 1e-9 && (a.last_above - b.last_above).abs() <= 1e-9,
+                (time - b.time).abs() <= 1e-9 && (last_above - b.last_above).abs() <= 1e-9,
                 "t = {t}, quantity {k}: times {:?} vs {:?}",
-                (a.time, a.last_above),
+                (time, last_above),
                 (b.time, b.last_above)
             );
-            worst = worst.max((a.peak - b.peak).abs() / (1.0 + b.peak.abs()));
+            worst = worst.max((peak - b.peak).abs() / (1.0 + b.peak.abs()));
         }
         points += 1;
     }

@@ -91,6 +91,9 @@ static INTEGER_VRS: [usize; INTEGERS] = {
     }
     out
 };
+/// How many figures the summary has (three of each watched quantity).
+const SUMMARY_FIGURES: usize = 3 * crate::simulation::watch::WATCHED;
+
 /// Each summary output's value reference and its place among the summary's figures.
 static SUMMARY_SLOTS: [(usize, usize); count(SUMMARY)] = {
     let vrs: [usize; count(SUMMARY)] = members(SUMMARY);
@@ -235,7 +238,8 @@ fn make_from(sim: &Simulator, inputs: &Inputs, point: &mut Point, missing: u8) {
         }
     }
     if missing & SUMMARY != 0 {
-        let figures = sim.summary_with(&mut point.bounds).figures();
+        let mut figures = [0.0; SUMMARY_FIGURES];
+        sim.summary_figures_with(&mut point.bounds, &mut figures);
         for &(vr, slot) in &SUMMARY_SLOTS {
             point.values[vr] = figures[slot];
         }

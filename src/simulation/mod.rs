@@ -18,7 +18,7 @@ use crate::model::{
 use crate::solver::extrema::Point;
 use crate::solver::{Direction, EventFunctions, OdeSystem, SolverError, Stats, Tolerances, Tsit5};
 pub use watch::StepBounds;
-use watch::{functionals, Functionals, Summary};
+use watch::{functionals, Functionals, Summary, WATCHED};
 
 /// The most solver steps one `advance_to` may take (a bound on its loop: at the default step
 /// cap a default launch needs a few hundred per simulated second).
@@ -161,38 +161,31 @@ impl Simulator {
         summary
     }
 
-    /// The same, where `bounds` holds (or is given) the bounds of the watched quantities
-    /// over the last step and their polynomials along it: a quantity the bounds settle costs a
-    /// comparison or two, and the others are taken in on their polynomials (the same dense
-    /// output, evaluated there rather than through the state: the records agree with
-    /// `summary()` to rounding). For reads at many points inside one step.
-    pub fn summary_with(&self, bounds: &mut StepBounds) -> Summary {
-        let mut summary = self.summary;
+    /// The figures of `summary()` ([`Summary::figures`]) into `out`, where `bounds` holds (or is given)
+    /// the bounds of the watched quantities over the last step and their polynomials along
+    /// it: a quantity the bounds settle costs a comparison or two, and the others are taken
+    /// in on their polynomials (the same dense output, evaluated there rather than through
+    /// the state: the figures agree with `summary()`'s to rounding). For reads at many points
+    /// inside one step.
+    pub fn summary_figures_with(&self, bounds: &mut StepBounds, out: &mut [f64; 3 * WATCHED]) {
+        let summary = &self.summary;
         let (t0, t1) = self.solver.last_step();
         // Strictly inside a step (at its end the state and rate are the equations', which
         // the dense output's bounds do not cover exactly), from where the records stand.
         if t1 > t0 && self.t > summary.until && summary.until >= t0 && self.t < self.solver.t() {
             let key = (t0, t1, self.solver.stats().accepted, self.inputs);
             bounds.for_step(key, &self.watched, &self.solver);
-            bounds.classify(&summary);
-            let open = summary.settle_by_bounds(bounds, self.t);
+            bounds.classify(summary);
+            let open = summary.figures_by_bounds(bounds, self.t, out);
             if !open.is_empty() {
-                summary.until = self.summary.until;
                 let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
                 let mut exact = |t: f64, y: &State| seg.rhs(t, y);
-                summary.stretch_along(
-                    &self.watched,
-                    &self.solver,
-                    bounds,
-                    self.t,
-                    &mut exact,
-                    open,
-                );
+                let (f, dense) = (&self.watched, &self.solver);
+                summary.figures_along(f, dense, bounds, self.t, &mut exact, open, out);
             }
-            return summary;
+            return;
         }
-        self.watch(&mut summary, self.t);
-        summary
+        self.summary().figures_into(out);
     }
 
     /// Brings the records up to the end of the solver's point (before it steps on).

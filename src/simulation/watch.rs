@@ -122,10 +122,15 @@ impl Summary {
     /// Every figure of every record, at the places [`Summary::slot`] gives.
     pub fn figures(&self) -> [f64; 3 * WATCHED] {
         let mut out = [0.0; 3 * WATCHED];
+        self.figures_into(&mut out);
+        out
+    }
+
+    /// [`Summary::figures`] into `out`.
+    pub fn figures_into(&self, out: &mut [f64; 3 * WATCHED]) {
         for (k, r) in self.records.iter().enumerate() {
             out[3 * k..3 * k + 3].copy_from_slice(&r.figures());
         }
-        out
     }
 
     /// The place of `figure` of quantity `w` among [`Summary::figures`].
@@ -162,55 +167,64 @@ impl Summary {
         self.until = ends[1].0;
     }
 
-    /// Takes in a stretch inside a step whose bounds of each |f| are `bounds`, from the step's
-    /// start (`bounds` classified for these records, [`StepBounds::classify`]), for the
-    /// quantities whose records the bounds settle: below 0.99 of its peak throughout, a
-    /// quantity neither sets a peak nor (a uses-rate one) calls for the exact rate; inside
-    /// the band throughout, its settling time stays; outside it throughout, the settling time
-    /// (or, with its value at the end at or above the band, whatever the turns) is the
-    /// stretch's end. These are the records the stretch would give. Returns the quantities the
-    /// bounds leave open (to be taken in by `stretch_along`).
-    pub fn settle_by_bounds(&mut self, bounds: &StepBounds, t: f64) -> Quantities {
+    /// The figures at `t` inside a step whose bounds of each |f| are `bounds`, from the
+    /// records at the step's start (these; `bounds` classified for them,
+    /// [`StepBounds::classify`]), for the quantities whose records the bounds settle: below
+    /// 0.99 of its peak throughout, a quantity neither sets a peak nor (a uses-rate one) calls
+    /// for the exact rate; inside the band throughout, its settling time stays; outside it
+    /// throughout, the settling time (or, with its value at the end at or above the band,
+    /// whatever the turns) is the stretch's end. These are the figures the stretch would give,
+    /// written into `out`; returns the quantities the bounds leave open, to be taken in by
+    /// `figures_along` on their polynomials along the step (`bounds.along`), the ends the
+    /// polynomials' values and slopes (a read inside a step needs no state or rate there).
+    /// The records stay as they are.
+    pub fn figures_by_bounds(
+        &self,
+        bounds: &StepBounds,
+        t: f64,
+        out: &mut [f64; 3 * WATCHED],
+    ) -> Quantities {
+        self.figures_into(out);
+        let settle = |k: usize| Self::slot(Watched::ALL[k], Figure::Settle);
         let mut open = bounds.open;
         for k in bounds.above.iter() {
-            self.records[k].last_above = t;
+            out[settle(k)] = t;
         }
         for k in bounds.above_if.iter() {
             // Above the band at t by the value there, less its margin; open otherwise.
             if bounds.along[k].value(t).abs() - MARGIN * bounds.abs[k].1 >= bounds.band[k] {
-                self.records[k].last_above = t;
+                out[settle(k)] = t;
             } else {
                 open.insert(k);
             }
         }
-        self.until = t;
         open
     }
 
-    /// Takes in the stretch from `until` to `t` inside a step of the quantities in `which`, on
-    /// their polynomials along the step (`bounds.along`): the ends are the polynomials'
-    /// values and slopes there (for reads inside a step, which need no state or rate there).
-    pub fn stretch_along(
-        &mut self,
+    /// The figures at `t` inside the step of the quantities in `which` (those the bounds
+    /// leave open, [`Summary::figures_by_bounds`]), into `out`.
+    #[allow(clippy::too_many_arguments)] // a stretch's context (as `stretch`) and the read's
+    pub fn figures_along(
+        &self,
         f: &Functionals,
         dense: &dyn Dense<STATES>,
         bounds: &mut StepBounds,
         t: f64,
         exact: &mut dyn FnMut(f64, &State) -> State,
         which: Quantities,
+        out: &mut [f64; 3 * WATCHED],
     ) {
-        let from = self.until;
         for k in which.iter() {
             let a = &bounds.along[k];
-            let ends = [from, t].map(|t| (t, a.value(t), a.slope(t)));
+            let ends = [self.until, t].map(|t| (t, a.value(t), a.slope(t)));
             let known = Known {
                 along: Some(a),
                 roots: Some(&mut bounds.roots[k]),
             };
-            let m = Watched::ALL[k].measure();
-            self.records[k].step(&f[k], m, ends, dense, known, exact);
+            let mut record = self.records[k];
+            record.step(&f[k], Watched::ALL[k].measure(), ends, dense, known, exact);
+            out[3 * k..3 * k + 3].copy_from_slice(&record.figures());
         }
-        self.until = t;
     }
 
     /// Whether the records are possible ones: each valid up to `until`, which lies within
@@ -300,7 +314,7 @@ impl StepBounds {
     }
 
     /// Classifies each quantity for reads inside the step from the records `start` at its
-    /// start ([`Summary::settle_by_bounds`]), unless done for these records.
+    /// start ([`Summary::figures_by_bounds`]), unless done for these records.
     #[inline]
     pub fn classify(&mut self, start: &Summary) {
         let peaks = start.records.map(|r| r.peak);
