@@ -122,15 +122,27 @@ impl<const N: usize> Linear<N> {
         self.nb > 0
     }
 
-    /// The quantity along a step, from the state's components along it (only those it uses).
+    /// The quantity along a step of `dense` (alone: each component it uses made for it).
+    pub fn along_on(&self, dense: &dyn Dense<N>) -> Along {
+        self.along_with(|k| dense.component(k))
+    }
+
+    /// The quantity along a step, from the state's components along it (only those it uses,
+    /// each made once for all the quantities that share `y`).
     pub fn along(&self, y: &mut Components<'_, N>) -> Along {
+        self.along_with(|k| *y.get(k))
+    }
+
+    /// The quantity along a step from `component(k)`, component k of the state along it.
+    #[inline(always)]
+    fn along_with(&self, mut component: impl FnMut(usize) -> Along) -> Along {
         match self.shape {
-            Shape::State(k) => return *y.get(k),
+            Shape::State(k) => return component(k),
             Shape::Rate(k) => {
-                let c = y.get(k);
+                let c = component(k);
                 let mut p = Poly::default();
                 p.add_scaled(1.0 / c.h, &c.poly.derivative());
-                return Along { poly: p, ..*c };
+                return Along { poly: p, ..c };
             }
             Shape::Sparse(..) | Shape::General => {}
         }
@@ -138,12 +150,12 @@ impl<const N: usize> Linear<N> {
         p.0[0] = self.c;
         let (mut t0, mut h) = (0.0, 1.0);
         for &(k, _) in &self.nonzero[..self.na] {
-            let c = y.get(k);
+            let c = component(k);
             p.add_scaled(self.a[k], &c.poly);
             (t0, h) = (c.t0, c.h);
         }
         for &(_, k) in &self.nonzero[..self.nb] {
-            let c = y.get(k);
+            let c = component(k);
             p.add_scaled(self.b[k] / c.h, &c.poly.derivative());
             (t0, h) = (c.t0, c.h);
         }
@@ -404,10 +416,7 @@ impl Record {
     ) {
         // The turn is located on the quantity's polynomial, whose slope changes sign there.
         let [(t0, f0, _), (t1, f1, _)] = ends;
-        let f = known
-            .along
-            .copied()
-            .unwrap_or_else(|| w.along(&mut Components::new(dense)));
+        let f = known.along.copied().unwrap_or_else(|| w.along_on(dense));
         let mut known = Known {
             along: Some(&f),
             roots: known.roots,
@@ -479,10 +488,7 @@ impl Record {
         known: &mut Known<'_>,
         dense: &dyn Dense<N>,
     ) {
-        let f = known
-            .along
-            .copied()
-            .unwrap_or_else(|| w.along(&mut Components::new(dense)));
+        let f = known.along.copied().unwrap_or_else(|| w.along_on(dense));
         // |f| = ±f up to the crossing, where ±f − band changes sign once (f is monotone
         // here).
         let g = fa.signum() * f.poly - band;
