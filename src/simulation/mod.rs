@@ -188,50 +188,16 @@ impl Simulator {
         self.summary().figures_into(out);
     }
 
-    /// Brings the records up to the end of the solver's point (before it steps on).
+    /// Brings the records up to the end of the solver's point (before it steps on), in place.
     fn watch_to(&mut self, t: f64) {
-        let mut summary = self.summary;
-        self.watch(&mut summary, t);
-        self.summary = summary;
+        let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
+        watch(&mut self.summary, &self.solver, &self.watched, &seg, t);
     }
 
     /// Brings `summary` up to `t`, inside the solver's last step, from its dense output.
     fn watch(&self, summary: &mut Summary, t: f64) {
-        let from = summary.until;
-        let (t0, t1) = self.solver.last_step();
-        if !(t > from && from >= t0 && t <= t1.max(self.solver.t())) {
-            return;
-        }
-        // The ends: at the step's start and at the solver's point (its end, or an event that
-        // cut it short) the state and the equations' rate there; inside the step the
-        // interpolant's.
-        let (ts, ys, dys) = self.solver.step_start();
-        let curved = self.watched.curved();
-        let start = if from == ts {
-            [*ys, dys, self.solver.curvature(ts, curved)]
-        } else {
-            self.solver.interpolate_jet(from)
-        };
-        let end = if t == self.solver.t() {
-            [
-                *self.solver.y(),
-                *self.solver.derivative(),
-                self.solver.curvature(t, curved),
-            ]
-        } else {
-            self.solver.interpolate_jet(t)
-        };
         let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
-        let mut exact = |t: f64, y: &State| seg.rhs(t, y);
-        summary.stretch(
-            &self.watched,
-            &self.solver,
-            [
-                (from, &start[0], &start[1], &start[2]),
-                (t, &end[0], &end[1], &end[2]),
-            ],
-            &mut exact,
-        );
+        watch(summary, &self.solver, &self.watched, &seg, t);
     }
 
     /// Takes the current point into the summary (after a restart: the right limit of an
@@ -572,6 +538,51 @@ impl Simulator {
             steps: MAX_STEPS_PER_CALL,
         })
     }
+}
+
+/// Brings `summary` of the quantities `watched` up to `t`, inside the last step of `solver`,
+/// from its dense output; `seg` gives the equations' rate where a quantity needs it.
+fn watch(
+    summary: &mut Summary,
+    solver: &Tsit5<STATES>,
+    watched: &Functionals,
+    seg: &Segment,
+    t: f64,
+) {
+    let from = summary.until;
+    let (t0, t1) = solver.last_step();
+    if !(t > from && from >= t0 && t <= t1.max(solver.t())) {
+        return;
+    }
+    // The ends: at the step's start and at the solver's point (its end, or an event that
+    // cut it short) the state and the equations' rate there; inside the step the
+    // interpolant's.
+    let (ts, ys, dys) = solver.step_start();
+    let curved = watched.curved();
+    let start = if from == ts {
+        [*ys, dys, solver.curvature(ts, curved)]
+    } else {
+        solver.interpolate_jet(from)
+    };
+    let end = if t == solver.t() {
+        [
+            *solver.y(),
+            *solver.derivative(),
+            solver.curvature(t, curved),
+        ]
+    } else {
+        solver.interpolate_jet(t)
+    };
+    let mut exact = |t: f64, y: &State| seg.rhs(t, y);
+    summary.stretch(
+        watched,
+        solver,
+        [
+            (from, &start[0], &start[1], &start[2]),
+            (t, &end[0], &end[1], &end[2]),
+        ],
+        &mut exact,
+    );
 }
 
 /// Where an advance ended.
