@@ -177,15 +177,17 @@ pub struct Tsit5<const N: usize> {
     h_used: f64,
     /// The end of the last accepted step (its start after a restart).
     t_end: f64,
-    dense: [SVector<f64, N>; 8],
+    /// Two buffers: `cur` holds the last step's; the other the step before (when kept).
+    dense: [[SVector<f64, N>; 8]; 2],
+    cur: usize,
     /// The controller's memory, and its logarithm (kept with it: one logarithm a step).
     err_old: f64,
     ln_err_old: f64,
-    /// The step before the last (its start, length and dense output), kept by the next
-    /// accepted step when asked to (`keep_previous`): for a point inside it whose state was
-    /// left to its dense output.
+    /// The step before the last (its start and length; its dense output in the buffer that
+    /// is not `cur`), kept by the next accepted step when asked to (`keep_previous`): for a
+    /// point inside it whose state was left to its dense output.
     #[serde(skip)]
-    kept: Option<(f64, f64, [SVector<f64, N>; 8])>,
+    kept: Option<(f64, f64)>,
     #[serde(skip)]
     keep_next: bool,
     /// The largest step allowed.
@@ -208,16 +210,8 @@ impl<const N: usize> Tsit5<N> {
             h_prev: 0.0,
             h_used: 0.0,
             t_end: t,
-            dense: [
-                y,
-                SVector::zeros(),
-                SVector::zeros(),
-                SVector::zeros(),
-                SVector::zeros(),
-                SVector::zeros(),
-                SVector::zeros(),
-                SVector::zeros(),
-            ],
+            dense: [Self::at_rest(y); 2],
+            cur: 0,
             err_old: ERR_OLD_START,
             ln_err_old: ERR_OLD_START.ln(),
             kept: None,
@@ -287,18 +281,16 @@ impl<const N: usize> Tsit5<N> {
         self.h_prev = 0.0;
         self.h_used = 0.0;
         self.t_end = t;
-        self.dense = [
-            y,
-            SVector::zeros(),
-            SVector::zeros(),
-            SVector::zeros(),
-            SVector::zeros(),
-            SVector::zeros(),
-            SVector::zeros(),
-            SVector::zeros(),
-        ];
+        self.dense[self.cur & 1] = Self::at_rest(y);
         self.set_err_old(ERR_OLD_START);
         (self.kept, self.keep_next) = (None, false);
+    }
+
+    /// The dense output of no step, at y.
+    fn at_rest(y: SVector<f64, N>) -> [SVector<f64, N>; 8] {
+        let mut d = [SVector::zeros(); 8];
+        d[0] = y;
+        d
     }
 
     fn set_err_old(&mut self, err_old: f64) {
@@ -462,10 +454,12 @@ impl<const N: usize> Tsit5<N> {
     ) {
         let k = &trial.k;
         if self.keep_next {
-            self.kept = Some((self.t_prev, self.h_prev, self.dense));
+            // The last step stays in its buffer; this one goes to the other.
+            self.kept = Some((self.t_prev, self.h_prev));
+            self.cur ^= 1;
             self.keep_next = false;
         }
-        self.dense = [
+        self.dense[self.cur & 1] = [
             y,
             h * k1,
             h * k[0],
@@ -489,7 +483,7 @@ impl<const N: usize> Tsit5<N> {
         StepRecord {
             rtol: self.tol.rtol,
             t_prev: self.t_prev,
-            y_prev: self.dense[0],
+            y_prev: self.dense[self.cur & 1][0],
             h_used: if self.h_prev == 0.0 { 0.0 } else { self.h_used },
             t_new: self.t_end,
             h_next: self.h,
@@ -548,7 +542,7 @@ impl<const N: usize> Tsit5<N> {
 
     /// The dense-output solution at `t` within the last accepted step.
     pub fn interpolate(&self, t: f64) -> SVector<f64, N> {
-        interpolate_on(self.t_prev, self.h_prev, &self.dense, t)
+        interpolate_on(self.t_prev, self.h_prev, &self.dense[self.cur & 1], t)
     }
 
     /// Asks the next accepted step to keep the dense output of the last one.
@@ -559,20 +553,20 @@ impl<const N: usize> Tsit5<N> {
     /// The dense-output solution at `t` within the step kept by `keep_previous` (the step
     /// before the last), if one was kept.
     pub fn interpolate_kept(&self, t: f64) -> Option<SVector<f64, N>> {
+        let other = &self.dense[(self.cur ^ 1) & 1];
         self.kept
-            .as_ref()
-            .map(|(t_prev, h_prev, dense)| interpolate_on(*t_prev, *h_prev, dense, t))
+            .map(|(t_prev, h_prev)| interpolate_on(t_prev, h_prev, other, t))
     }
 
     /// The last step's dense output at `t` with its first two time derivatives: (y, y', y'').
     /// y' is the step's derivative at its ends (the interpolant is C¹ there).
     pub fn interpolate_jet(&self, t: f64) -> [SVector<f64, N>; 3] {
         if self.h_prev == 0.0 {
-            return [self.dense[0], self.f, SVector::zeros()];
+            return [self.dense[self.cur & 1][0], self.f, SVector::zeros()];
         }
         let h = self.h_prev;
         let b = dense_weights(Jet((t - self.t_prev) / h, 1.0, 0.0));
-        let d = &self.dense;
+        let d = &self.dense[self.cur & 1];
         let mut out = [d[0], SVector::zeros(), SVector::zeros()];
         for (i, w) in b.iter().enumerate() {
             out[0] += w.0 * d[i + 1];
@@ -600,7 +594,7 @@ impl<const N: usize> Tsit5<N> {
             &inside
         };
         let w = w.map(|w| w / (h * h));
-        let d = &self.dense;
+        let d = &self.dense[self.cur & 1];
         for k in (0..N).filter(|k| only[*k]) {
             out[k] = w.iter().enumerate().map(|(i, w)| w * d[i + 1][k]).sum();
         }
@@ -610,9 +604,10 @@ impl<const N: usize> Tsit5<N> {
     /// The start of the last step: (t, y, y'), y' the equations' (its first stage).
     pub fn step_start(&self) -> (f64, &SVector<f64, N>, SVector<f64, N>) {
         if self.h_used == 0.0 {
-            return (self.t_prev, &self.dense[0], self.f);
+            return (self.t_prev, &self.dense[self.cur & 1][0], self.f);
         }
-        (self.t_prev, &self.dense[0], self.dense[1] / self.h_used)
+        let d = &self.dense[self.cur & 1];
+        (self.t_prev, &d[0], d[1] / self.h_used)
     }
 
     /// y' at the integrator's current point (the next step's first stage).
@@ -645,7 +640,7 @@ impl<const N: usize> super::extrema::Dense<N> for Tsit5<N> {
 
     /// y_k(s) = d₀[k] + Σᵢ dᵢ[k] wᵢ(s).
     fn component(&self, k: usize) -> Along {
-        let d = &self.dense;
+        let d = &self.dense[self.cur & 1];
         if self.h_prev == 0.0 {
             return Along::constant(self.t, d[0][k]);
         }
