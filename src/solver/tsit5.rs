@@ -91,6 +91,14 @@ where
     ]
 }
 
+/// Whether every component of `a` and `b` is a finite number: v − v is 0 for a finite v and
+/// NaN otherwise, so the sum of them all is 0 exactly when all are (a few vector operations,
+/// where a test of each takes a compare and a branch).
+#[allow(clippy::eq_op)] // the point: NaN for inf and NaN, 0 for every finite number
+fn all_finite<const N: usize>(a: &SVector<f64, N>, b: &SVector<f64, N>) -> bool {
+    ((a - a) + (b - b)).sum() == 0.0
+}
+
 /// The dense output of a step from `t_prev` of length `h_prev` (none if 0) at `t`.
 fn interpolate_on<const N: usize>(
     t_prev: f64,
@@ -167,6 +175,8 @@ pub struct Tsit5<const N: usize> {
     y: SVector<f64, N>,
     /// y'(t), reused as the first stage of the next step (FSAL).
     f: SVector<f64, N>,
+    /// Whether y and y' are finite numbers (checked where they are set).
+    start_finite: bool,
     /// Proposed size of the next step.
     h: f64,
     /// Start and length of the last accepted step, and its dense output: y and h k_1..h k_7.
@@ -205,6 +215,7 @@ impl<const N: usize> Tsit5<N> {
             t,
             y,
             f: SVector::zeros(),
+            start_finite: false,
             h: 0.0,
             t_prev: t,
             h_prev: 0.0,
@@ -276,6 +287,7 @@ impl<const N: usize> Tsit5<N> {
         self.t = t;
         self.y = y;
         self.f = sys.rhs(t, &y);
+        self.start_finite = all_finite(&self.y, &self.f);
         self.stats.rhs_evals += 1;
         self.t_prev = t;
         self.h_prev = 0.0;
@@ -379,7 +391,7 @@ impl<const N: usize> Tsit5<N> {
                 target: t_stop,
             });
         }
-        if !self.y.iter().chain(self.f.iter()).all(|v| v.is_finite()) {
+        if !self.start_finite {
             return Err(SolverError::NonFinite { t: self.t });
         }
         if t_stop == self.t {
@@ -412,7 +424,7 @@ impl<const N: usize> Tsit5<N> {
             }
             let err = (err / N as f64).sqrt();
             let k7 = trial.k[5];
-            if !err.is_finite() || !trial.y_new.iter().chain(k7.iter()).all(|v| v.is_finite()) {
+            if !err.is_finite() || !all_finite(&trial.y_new, &k7) {
                 non_finite = true;
                 self.stats.rejected += 1;
                 self.h = 0.1 * h;
@@ -476,6 +488,8 @@ impl<const N: usize> Tsit5<N> {
         self.t = t_new;
         self.y = trial.y_new;
         self.f = k[5];
+        // Both checked finite before the step was accepted.
+        self.start_finite = true;
     }
 
     /// What determines the integrator: enough to rebuild it exactly by `replay`.
@@ -622,6 +636,7 @@ impl<const N: usize> Tsit5<N> {
         self.t = t;
         self.y = y;
         self.f = sys.rhs(t, &y);
+        self.start_finite = all_finite(&self.y, &self.f);
     }
 }
 
@@ -653,6 +668,44 @@ impl<const N: usize> super::extrema::Dense<N> for Tsit5<N> {
             t0: self.t_prev,
             h: self.h_prev,
             poly: p,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `all_finite` against `f64::is_finite` on every special value in every place.
+    #[test]
+    fn finiteness_of_two_vectors() {
+        let specials = [
+            0.0,
+            -0.0,
+            1.0,
+            -3.5e300,
+            f64::MAX,
+            f64::MIN,
+            f64::MIN_POSITIVE,
+            5e-324,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        for (i, &x) in specials.iter().enumerate() {
+            for k in 0..8 {
+                for in_b in [false, true] {
+                    let mut a = SVector::<f64, 8>::from_fn(|j, _| specials[(i + j) % 4]);
+                    let mut b = SVector::<f64, 8>::repeat(2.0);
+                    if in_b {
+                        b[k] = x;
+                    } else {
+                        a[k] = x;
+                    }
+                    let expected = a.iter().chain(b.iter()).all(|v| v.is_finite());
+                    assert_eq!(all_finite(&a, &b), expected, "{x} at {k} (in b: {in_b})");
+                }
+            }
         }
     }
 }
