@@ -262,3 +262,38 @@ fn the_kept_step_interpolates_the_step_before_the_last() {
     s.step(&Oscillator, f64::INFINITY).unwrap();
     assert!(s.interpolate_kept(t1).is_some(), "kept until asked again");
 }
+
+/// A component of the state along a step (`Dense::component`, the dense output in Hermite
+/// form) is the dense output (`interpolate`, its weights form) to rounding, and x = sin t to
+/// the method's accuracy, across the step; its ends are the step's values.
+#[test]
+fn components_along_a_step_are_the_dense_output() {
+    use shorad_launch::solver::extrema::Dense;
+    let y0 = V2::new(0.0, 1.0);
+    let mut s = Tsit5::new(tol(1e-8), 0.0, y0);
+    s.restart(&Oscillator, 0.0, y0);
+    let mut worst = 0.0f64;
+    for _ in 0..40 {
+        s.step(&Oscillator, f64::INFINITY).unwrap();
+        let (t0, t1) = s.last_step();
+        for k in 0..2 {
+            let a = s.component(k);
+            assert_eq!(a.t0, t0);
+            let end = s.y()[k];
+            assert!(
+                (a.value(t1) - end).abs() <= 1e-15,
+                "x{k}({t1}) = {} vs {end}",
+                a.value(t1)
+            );
+            for i in 0..=20 {
+                let t = t0 + (t1 - t0) * i as f64 / 20.0;
+                let (v, w) = (a.value(t), s.interpolate(t)[k]);
+                worst = worst.max((v - w).abs());
+                assert!((v - w).abs() <= 1e-14, "x{k}({t}): {v} vs {w}");
+                let exact = if k == 0 { t.sin() } else { t.cos() };
+                assert!((v - exact).abs() <= 1e-7, "x{k}({t}) = {v} vs {exact}");
+            }
+        }
+    }
+    println!("largest difference of a component from the dense output: {worst:.1e}");
+}
