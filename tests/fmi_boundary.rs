@@ -835,17 +835,13 @@ fn instantiate_refuses_wrong_guid_type_and_callbacks() {
 #[test]
 fn a_discarded_step_leaves_the_state_of_the_last_point() {
     use shorad_launch::fmu::faults;
-    let names = [
-        "stand.y",
-        "stand.phi",
-        "sight.phi",
-        "missile.x",
-        "stand.v",
-        "stand.w",
-        "sight.w",
-        "missile.v",
-    ];
-    let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+    // The states' value references, in the order of the state vector.
+    let mut vrs = [0u32; 8];
+    for (i, k) in shorad_launch::fmu::variables::STATE_OF.iter().enumerate() {
+        if let Some(k) = k {
+            vrs[*k] = i as u32;
+        }
+    }
     let read = |c: fmi2Component| {
         let mut out = [0.0; 8];
         // SAFETY: 8 references and 8 writable elements.

@@ -193,6 +193,16 @@ impl Add<f64> for Poly {
 mod tests {
     use super::*;
 
+    /// Uniform numbers in [0, 1) from a linear congruential generator seeded with `seed`.
+    fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
+        move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
     #[test]
     fn products_values_and_slopes() {
         // (s - 1)(s + 2) = s² + s - 2
@@ -209,13 +219,7 @@ mod tests {
     /// factor 3 of the sampled largest |p|, on average within 15 % (Σ |c_j|: about 2.4).
     #[test]
     fn bounds_enclose_the_polynomial() {
-        let mut seed = 11u64;
-        let mut uniform = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut uniform = uniform(11);
         let (mut worst, mut mean_b, mut mean_sum) = (0.0f64, 0.0, 0.0);
         for n in 0..2000 {
             let scale = if n % 2 == 0 { 1e-6 } else { 3e3 };
@@ -250,13 +254,7 @@ mod tests {
     /// bracket's end on b's side, for brackets either way round and of either sign.
     #[test]
     fn roots_inside_a_bracket() {
-        let mut seed = 7u64;
-        let mut uniform = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut uniform = uniform(7);
         for _ in 0..2000 {
             let r = 0.01 + 0.98 * uniform();
             // q = c0 + c1 s + c2 s² + c3 s³ with c0 > |c1| + |c2| + |c3|: no root in [0, 1].
