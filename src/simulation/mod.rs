@@ -161,12 +161,12 @@ impl Simulator {
         summary
     }
 
-    /// The figures of `summary()` ([`Summary::figures`]) into `out`, where `bounds` holds (or is given)
-    /// the bounds of the watched quantities over the last step and their polynomials along
-    /// it: a quantity the bounds settle costs a comparison or two, and the others are taken
-    /// in on their polynomials (the same dense output, evaluated there rather than through
-    /// the state: the figures agree with `summary()`'s to rounding). For reads at many points
-    /// inside one step.
+    /// The figures of `summary()` ([`Summary::figures`]) into `out`, where `bounds` holds
+    /// (or is given) the bounds of the watched quantities over the last step and their
+    /// polynomials along it: a quantity the bounds settle costs a comparison or two, and the
+    /// others are taken in on their polynomials (the same dense output, evaluated there
+    /// rather than through the state: the figures agree with `summary()`'s to rounding). For
+    /// reads at many points inside one step.
     pub fn summary_figures_with(&self, bounds: &mut StepBounds, out: &mut [f64; 3 * WATCHED]) {
         let summary = &self.summary;
         let (t0, t1) = self.solver.last_step();
@@ -232,12 +232,13 @@ impl Simulator {
         }
     }
 
-    /// The state at `t`, inside the step the solver kept when it stepped on from it.
+    /// The state at `t`, inside the step the solver kept when it stepped on from it (or
+    /// inside its last step, if it took none since it was asked to keep one).
     #[cold]
     fn kept_state(&self) -> State {
         self.solver
             .interpolate_kept(self.t)
-            .expect("a step left with the state to its dense output is kept")
+            .unwrap_or_else(|| self.solver.interpolate(self.t))
     }
 
     /// Makes the state at `t` if it was left to the dense output.

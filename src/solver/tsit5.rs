@@ -217,7 +217,7 @@ impl<const N: usize> Tsit5<N> {
             t,
             y,
             f: SVector::zeros(),
-            start_finite: false,
+            start_finite: y.iter().all(|v| v.is_finite()),
             h: 0.0,
             t_prev: t,
             h_prev: 0.0,
