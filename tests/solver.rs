@@ -297,3 +297,42 @@ fn components_along_a_step_are_the_dense_output() {
     }
     println!("largest difference of a component from the dense output: {worst:.1e}");
 }
+
+/// y' = 1e-6 cos t on top of 1e3: y = 1e3 + 1e-6 sin t.
+struct Drift;
+impl OdeSystem<2> for Drift {
+    fn rhs(&self, t: f64, _y: &V2) -> V2 {
+        V2::new(1e-6 * t.cos(), 0.0)
+    }
+}
+
+/// A component whose change over a step is tiny against its value keeps its slope to the
+/// stages' precision, not to an ulp of the value: along each step its slope is the dense
+/// output's rate in the weights form (`interpolate_jet`) to 1e-9 of the rate's amplitude 1e-6
+/// (an increment taken as the difference of the ends' values, 1e3 each, is off by 2e-8 of
+/// it with these steps of about 0.3 s).
+#[test]
+fn component_slopes_keep_the_precision_of_the_stages() {
+    use shorad_launch::solver::extrema::Dense;
+    let y0 = V2::new(1e3, 0.0);
+    let mut s = Tsit5::new(tol(1e-10), 0.0, y0);
+    s.restart(&Drift, 0.0, y0);
+    let mut worst = 0.0f64;
+    for _ in 0..20 {
+        s.step(&Drift, f64::INFINITY).unwrap();
+        let (t0, t1) = s.last_step();
+        let a = s.component(0);
+        for i in 0..=10 {
+            let t = t0 + (t1 - t0) * i as f64 / 10.0;
+            let rate = s.interpolate_jet(t)[1][0];
+            let error = (a.slope(t) - rate).abs() / 1e-6;
+            worst = worst.max(error);
+            assert!(
+                error <= 1e-9,
+                "slope at {t} (step {t0}..{t1}): {} vs {rate}",
+                a.slope(t)
+            );
+        }
+    }
+    println!("largest difference of a slope, relative to the rate's amplitude: {worst:.1e}");
+}

@@ -488,15 +488,16 @@ impl Simulator {
                 self.move_inside_step(t_out);
                 return Ok(reached);
             }
-            // The rest of the last step lies before t_out: take it in before the next step.
-            self.watch_to(self.solver.t());
             // The state at the communication point stays if the step fails: left to the
             // dense output, it is made only if needed (from the same step: the step kept,
-            // once the solver has left it; a failed step leaves the last one in place).
+            // once the solver has left it; a failed step leaves the last one in place), and
+            // before anything else may fail.
             if on_kept {
                 self.x = self.kept_state();
                 on_kept = false;
             }
+            // The rest of the last step lies before t_out: take it in before the next step.
+            self.watch_to(self.solver.t());
             if self.x_lazy {
                 self.solver.keep_previous();
             }

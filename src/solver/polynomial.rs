@@ -33,7 +33,8 @@ impl Poly {
 
     /// p's coefficients in the Bernstein basis of degree 4 on [0, 1]: p(s) = Σ β_j C(4, j)
     /// s^j (1 − s)^(4−j), so that p lies between the least and the largest β_j there (the
-    /// convex hull property), with a margin for their rounding (a few ulps of Σ |c_j|).
+    /// convex hull property), with a margin for their rounding (a few ulps of Σ |c_j|, and
+    /// the smallest normal number).
     fn bernstein(&self) -> ([f64; TERMS], f64) {
         let [c0, c1, c2, c3, c4] = self.0;
         let beta = [
@@ -43,7 +44,10 @@ impl Poly {
             c0 + 0.75 * c1 + 0.5 * c2 + 0.25 * c3,
             c0 + c1 + c2 + c3 + c4,
         ];
-        let margin = 16.0 * f64::EPSILON * self.0.iter().map(|c| c.abs()).sum::<f64>();
+        // Relative to the coefficients, and at least the smallest normal number (where they
+        // are subnormal, their rounding is absolute).
+        let sum: f64 = self.0.iter().map(|c| c.abs()).sum();
+        let margin = 16.0 * f64::EPSILON * sum + f64::MIN_POSITIVE;
         (beta, margin)
     }
 
@@ -241,6 +245,28 @@ mod tests {
             let monomial = p.0[0].abs() - (sum - p.0[0].abs());
             assert!(monomial <= 0.0 || l >= monomial - 1e-12 * sum, "{p:?}: {l}");
             (worst, mean_b, mean_sum) = (worst.max(b / hi), mean_b + b / hi, mean_sum + sum / hi);
+        }
+        // Subnormal coefficients, k_j times the least subnormal for small integers k_j (their
+        // rounding is absolute): the bounds enclose |p|, taken exactly on the integers.
+        let tiny = 5e-324;
+        for _ in 0..5000 {
+            let k = [(); TERMS].map(|_| (40.0 * (uniform() - 0.5)).round());
+            let p = Poly(k.map(|k| k * tiny));
+            let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+            for i in 0..=1000 {
+                let v = Poly(k).value(i as f64 / 1000.0).abs();
+                (lo, hi) = (lo.min(v), hi.max(v));
+            }
+            assert!(
+                p.bound() / tiny >= hi,
+                "{k:?}: {} vs {hi}",
+                p.bound() / tiny
+            );
+            assert!(
+                p.lower_bound() / tiny <= lo,
+                "{k:?}: {} vs {lo}",
+                p.lower_bound() / tiny
+            );
         }
         let (mean_b, mean_sum) = (mean_b / 2000.0, mean_sum / 2000.0);
         println!(

@@ -187,8 +187,6 @@ pub struct Tsit5<const N: usize> {
     h_used: f64,
     /// The end of the last accepted step (its start after a restart).
     t_end: f64,
-    /// The state at the last step's end (`y` unless an event moved the integrator inside it).
-    y_end: SVector<f64, N>,
     /// Two buffers: `cur` holds the last step's; the other the step before (when kept).
     dense: [[SVector<f64, N>; 8]; 2],
     cur: usize,
@@ -223,7 +221,6 @@ impl<const N: usize> Tsit5<N> {
             h_prev: 0.0,
             h_used: 0.0,
             t_end: t,
-            y_end: y,
             dense: [Self::at_rest(y); 2],
             cur: 0,
             err_old: ERR_OLD_START,
@@ -297,7 +294,6 @@ impl<const N: usize> Tsit5<N> {
         self.h_used = 0.0;
         self.t_end = t;
         self.dense[self.cur & 1] = Self::at_rest(y);
-        self.y_end = y;
         self.set_err_old(ERR_OLD_START);
         (self.kept, self.keep_next) = (None, false);
     }
@@ -491,7 +487,6 @@ impl<const N: usize> Tsit5<N> {
         self.t_end = t_new;
         self.t = t_new;
         self.y = trial.y_new;
-        self.y_end = trial.y_new;
         self.f = k[5];
         // Both checked finite before the step was accepted.
         self.start_finite = true;
@@ -649,6 +644,9 @@ impl<const N: usize> Tsit5<N> {
 static CURVATURE_WEIGHTS: std::sync::LazyLock<[[f64; 7]; 2]> =
     std::sync::LazyLock::new(|| [0.0, 1.0].map(|s| dense_weights(Jet(s, 1.0, 0.0)).map(|w| w.2)));
 
+/// The weights of the step (wᵢ(1) of the dense output; the last stage has none).
+const STEP_WEIGHTS: [f64; 7] = [B1, B2, B3, B4, B5, B6, 0.0];
+
 /// The dense-output weights as polynomials in the step fraction (degree 4), expanded once.
 static WEIGHTS: std::sync::LazyLock<[Poly; 7]> =
     std::sync::LazyLock::new(|| dense_weights(Poly::S));
@@ -661,7 +659,7 @@ impl<const N: usize> super::extrema::Dense<N> for Tsit5<N> {
     /// y_k(s) = d₀[k] + Σᵢ dᵢ[k] wᵢ(s), a quartic that takes y and h y' of the step's ends
     /// there (wᵢ(1) are the weights of the step, wᵢ'(0) and wᵢ'(1) pick the first and the
     /// last stage): in Hermite form, the cubic through the ends' values and slopes plus
-    /// c s²(1 − s)², c = Σᵢ dᵢ[k] wᵢ₄ its leading coefficient (one sum where the monomial
+    /// c s²(1 − s)², c = Σᵢ dᵢ[k] wᵢ₄ its leading coefficient (two sums where the monomial
     /// coefficients take four; the same polynomial to rounding, tests/solver.rs).
     fn component(&self, k: usize) -> Along {
         let d = &self.dense[self.cur & 1];
@@ -669,12 +667,14 @@ impl<const N: usize> super::extrema::Dense<N> for Tsit5<N> {
             return Along::constant(self.t, d[0][k]);
         }
         let weights: &[Poly; 7] = &WEIGHTS;
-        let mut c = 0.0;
-        for (w, di) in weights.iter().zip(&d[1..]) {
+        // The leading coefficient, and the step's increment from its stages (as precise as
+        // the stages, where y_end − y0 would carry an ulp of y into every slope).
+        let (mut c, mut delta) = (0.0, 0.0);
+        for ((w, b), di) in weights.iter().zip(&STEP_WEIGHTS).zip(&d[1..]) {
             c += w.0[4] * di[k];
+            delta += b * di[k];
         }
         let (y0, s0, s1) = (d[0][k], d[1][k], d[7][k]);
-        let delta = self.y_end[k] - y0;
         let p = Poly([
             y0,
             s0,
