@@ -161,7 +161,7 @@ impl Simulator {
         summary
     }
 
-    /// The figures of `summary()` ([`Summary::figures`]) into `out`, where `bounds` holds
+    /// The figures of `summary()` ([`Summary::figures_into`]) into `out`, where `bounds` holds
     /// (or is given) the bounds of the watched quantities over the last step and their
     /// polynomials along it: a quantity the bounds settle costs a comparison or two, and the
     /// others are taken in on their polynomials (the same dense output, evaluated there

@@ -119,21 +119,14 @@ impl Summary {
         }
     }
 
-    /// Every figure of every record, at the places [`Summary::slot`] gives.
-    pub fn figures(&self) -> [f64; 3 * WATCHED] {
-        let mut out = [0.0; 3 * WATCHED];
-        self.figures_into(&mut out);
-        out
-    }
-
-    /// [`Summary::figures`] into `out`.
+    /// Every figure of every record into `out`, at the places [`Summary::slot`] gives.
     pub fn figures_into(&self, out: &mut [f64; 3 * WATCHED]) {
         for (k, r) in self.records.iter().enumerate() {
             out[3 * k..3 * k + 3].copy_from_slice(&r.figures());
         }
     }
 
-    /// The place of `figure` of quantity `w` among [`Summary::figures`].
+    /// The place of `figure` of quantity `w` among the figures ([`Summary::figures_into`]).
     pub const fn slot(w: Watched, figure: Figure) -> usize {
         3 * w as usize + figure as usize
     }
@@ -305,7 +298,7 @@ impl StepBounds {
         let mut y = Components::new(dense);
         for (k, w) in f.iter().enumerate() {
             let f = w.along(&mut y);
-            self.abs[k] = (f.poly.lower_bound(), f.poly.bound());
+            self.abs[k] = f.poly.bounds();
             self.along[k] = f;
         }
         self.key = Some(key);

@@ -54,19 +54,25 @@ impl Poly {
     /// A lower bound of |p(s)| for s in [0, 1]: the least |β_j| less the margin where all
     /// Bernstein coefficients have one sign (negative when they do not).
     pub fn lower_bound(&self) -> f64 {
+        self.bounds().0
+    }
+
+    /// ([`Poly::lower_bound`], [`Poly::bound`]) from one set of Bernstein coefficients.
+    pub fn bounds(&self) -> (f64, f64) {
         let (beta, margin) = self.bernstein();
         let (lo, hi) = beta
             .iter()
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), b| {
                 (lo.min(*b), hi.max(*b))
             });
-        if lo > 0.0 {
+        let lower = if lo > 0.0 {
             lo - margin
         } else if hi < 0.0 {
             -hi - margin
         } else {
             -1.0
-        }
+        };
+        (lower, hi.max(-lo) + margin)
     }
 
     /// A coarser bound of |p(s)| for s in [0, 1], cheaper: Σ |c_j|.
@@ -237,6 +243,7 @@ mod tests {
             }
             let sum: f64 = p.0.iter().map(|c| c.abs()).sum();
             let (b, l) = (p.bound(), p.lower_bound());
+            assert_eq!(p.bounds(), (l, b), "{p:?}: one pass, the same bounds");
             assert!(
                 b >= hi && b <= sum * (1.0 + 1e-12),
                 "{p:?}: {b} vs {hi}, {sum}"
