@@ -26,3 +26,9 @@ for mode in launch outputs signals sample; do
     --toggle-collect='fmi2*' target/release/examples/work "$so" "$mode" 2>&1 \
     | awk -v m="$mode" '/refs:/ { gsub(",", "", $4); printf "%-8s %6.2f million instructions in the FMU (valgrind --tool=callgrind --collect-atstart=no --toggle-collect=fmi2* target/release/examples/work %s)\n", m, $4 / 1e6, m }'
 done
+# Of the launch, the part spent in the summary watch (the running peaks, their times and the
+# settling times, taken in at every solver step; added after the baseline, which had
+# no summary outputs): callgrind counting only inside shorad_launch::simulation::watch.
+valgrind --tool=callgrind --callgrind-out-file=/dev/null --collect-atstart=no \
+  --toggle-collect='shorad_launch::simulation::watch' target/release/examples/work "$so" launch 2>&1 \
+  | awk '/refs:/ { gsub(",", "", $4); printf "launch   %6.2f million of them in the summary watch (the same, --toggle-collect=shorad_launch::simulation::watch)\n", $4 / 1e6 }'
