@@ -336,3 +336,95 @@ fn component_slopes_keep_the_precision_of_the_stages() {
     }
     println!("largest difference of a slope, relative to the rate's amplitude: {worst:.1e}");
 }
+
+/// x'' = -2ζω x' - ω² x, x(0) = 0, x'(0) = ω (ω = 8π, ζ = 0.1): x = (ω/ω_d) e^(-ζωt) sin(ω_d t).
+struct Damped;
+const OMEGA: f64 = 8.0 * std::f64::consts::PI;
+const ZETA: f64 = 0.1;
+impl OdeSystem<2> for Damped {
+    fn rhs(&self, _t: f64, y: &V2) -> V2 {
+        V2::new(y[1], -2.0 * ZETA * OMEGA * y[1] - OMEGA * OMEGA * y[0])
+    }
+}
+
+/// A record taken in along the steps of a decaying oscillation finds the analytic peak of
+/// |x|, its time and the 5 % settling time (the last time |x| is at or above 5 % of the
+/// peak, found on the closed form by a fine scan and bisection); a record that does not
+/// track the settling finds the same peak and time, and keeps its start as `last_above`.
+#[test]
+fn records_find_the_analytic_peak_and_settling_time() {
+    use shorad_launch::solver::extrema::{Known, Linear, Measure, Point, Record, Track};
+    let wd = OMEGA * (1.0 - ZETA * ZETA).sqrt();
+    let x = |t: f64| OMEGA / wd * (-ZETA * OMEGA * t).exp() * (wd * t).sin();
+    // The first maximum, where x' = 0: tan(ω_d t) = ω_d / (ζω).
+    let t_peak = (wd / (ZETA * OMEGA)).atan() / wd;
+    let peak = x(t_peak);
+    // The last time |x| >= 5 % of the peak: the last upward crossing of the band by |x| in a
+    // fine scan from the far end, then bisection on the closed form.
+    let band = 0.05 * peak;
+    let (mut lo, mut hi) = (0.0, 0.0);
+    let n = 400_000;
+    for i in (0..n).rev() {
+        let (a, b) = (3.0 * i as f64 / n as f64, 3.0 * (i + 1) as f64 / n as f64);
+        if x(a).abs() >= band && x(b).abs() < band {
+            (lo, hi) = (a, b);
+            break;
+        }
+    }
+    for _ in 0..80 {
+        let mid = 0.5 * (lo + hi);
+        if x(mid).abs() >= band {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let settle = lo;
+    let f = Linear::state(0);
+    let y0 = V2::new(0.0, OMEGA);
+    let dy0 = Damped.rhs(0.0, &y0);
+    let start = Point {
+        t: 0.0,
+        y: &y0,
+        dy: &dy0,
+    };
+    let tracks = [true, false].map(|settling| Track {
+        measure: Measure::Abs,
+        settling,
+    });
+    let mut records = tracks.map(|m| Record::start(&f, m, &start));
+    let mut s = Tsit5::new(tol(1e-10), 0.0, y0);
+    s.restart(&Damped, 0.0, y0);
+    while s.t() < 3.0 {
+        let (t0, y_start, dy_start) = (s.t(), *s.y(), *s.derivative());
+        s.step(&Damped, 3.0).unwrap();
+        let (t1, y_end, dy_end) = (s.t(), *s.y(), *s.derivative());
+        let ends = [(t0, y_start[0], dy_start[0]), (t1, y_end[0], dy_end[0])];
+        for (r, m) in records.iter_mut().zip(tracks) {
+            let mut exact = |t: f64, y: &V2| Damped.rhs(t, y);
+            r.step(&f, m, ends, &s, Known::default(), &mut exact);
+        }
+    }
+    for r in &records {
+        assert!(
+            (r.peak - peak).abs() <= 1e-9 * peak,
+            "peak {} vs {peak}",
+            r.peak
+        );
+        assert!(
+            (r.time - t_peak).abs() <= 1e-7,
+            "time {} vs {t_peak}",
+            r.time
+        );
+    }
+    assert!(
+        (records[0].last_above - settle).abs() <= 1e-9,
+        "settling {} vs {settle}",
+        records[0].last_above
+    );
+    assert_eq!(records[1].last_above, 0.0, "not tracked: the start");
+    println!(
+        "peak {peak:.12} at {t_peak:.9} s, settled at {settle:.9} s; found {:.12} at {:.9}, {:.9}",
+        records[0].peak, records[0].time, records[0].last_above
+    );
+}

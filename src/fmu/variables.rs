@@ -247,6 +247,29 @@ const fn parameter(p: &ParamSpec) -> Variable {
     v.range(p.range.min, p.range.max)
 }
 
+// The settling times among the outputs are exactly those the watch tracks
+// (`Watched::settles`): one for each quantity it tracks them for, none for another (whose
+// crossings of the band it does not locate).
+const _: () = {
+    let mut k = 0;
+    while k < W::ALL.len() {
+        let (mut outputs, mut i) = (0, 0);
+        while i < OUTPUTS.len() {
+            if let Access::Summary(w, Settle) = OUTPUTS[i].access {
+                if w as usize == W::ALL[k] as usize {
+                    outputs += 1;
+                }
+            }
+            i += 1;
+        }
+        assert!(
+            outputs == W::ALL[k].settles() as usize,
+            "a settling-time output for each quantity whose settling the watch tracks, and for no other"
+        );
+        k += 1;
+    }
+};
+
 const COUNT: usize = PARAMS.len() + INPUTS.len() + OUTPUTS.len();
 
 /// Every variable, in value-reference order: parameters, inputs, outputs. Built at compile

@@ -6,7 +6,8 @@
 use crate::model::kinematics::{PHI_P, PHI_V, Y_P};
 use crate::model::{Inputs, Model, State, STATES};
 use crate::solver::extrema::{
-    Along, Components, Dense, Figure, Known, Linear, Measure, Point, Record, Roots, SETTLING_SHARE,
+    Along, Components, Dense, Figure, Known, Linear, Measure, Point, Record, Roots, Track,
+    SETTLING_SHARE,
 };
 
 /// The watched quantities, in the order of the summary table.
@@ -45,6 +46,24 @@ impl Watched {
         match self {
             Watched::LegF1 | Watched::LegF2 => Measure::Max,
             _ => Measure::Abs,
+        }
+    }
+
+    /// Whether the quantity's 5 % settling time is tracked: only where an output carries it
+    /// (fmu/variables.rs holds its table to this), so that no crossing of a band is located
+    /// that nothing reads.
+    pub const fn settles(self) -> bool {
+        matches!(
+            self,
+            Watched::StandPhi | Watched::SightPhi | Watched::StandA
+        )
+    }
+
+    /// What the quantity's record keeps.
+    pub const fn track(self) -> Track {
+        Track {
+            measure: self.measure(),
+            settling: self.settles(),
         }
     }
 }
@@ -111,7 +130,7 @@ impl Summary {
     pub fn start(f: &Functionals, p: &Point<STATES>) -> Self {
         let mut records = [Record::default(); WATCHED];
         for (k, w) in Watched::ALL.iter().enumerate() {
-            records[k] = Record::start(&f[k], w.measure(), p);
+            records[k] = Record::start(&f[k], w.track(), p);
         }
         Self {
             records,
@@ -134,7 +153,7 @@ impl Summary {
     /// Takes in one point (an event's limit, a completed Model Exchange step).
     pub fn point(&mut self, f: &Functionals, p: &Point<STATES>) {
         for (k, w) in Watched::ALL.iter().enumerate() {
-            self.records[k].point(&f[k], w.measure(), p);
+            self.records[k].point(&f[k], w.track(), p);
         }
         self.until = self.until.max(p.t);
     }
@@ -155,7 +174,7 @@ impl Summary {
                 let (v, s) = f[k].value_slope(x, dx, ddx);
                 (t, v, s)
             });
-            self.records[k].step(&f[k], w.measure(), [a, b], dense, Known::default(), exact);
+            self.records[k].step(&f[k], w.track(), [a, b], dense, Known::default(), exact);
         }
         self.until = ends[1].0;
     }
@@ -215,7 +234,7 @@ impl Summary {
                 roots: Some(&mut bounds.roots[k]),
             };
             let mut record = self.records[k];
-            record.step(&f[k], Watched::ALL[k].measure(), ends, dense, known, exact);
+            record.step(&f[k], Watched::ALL[k].track(), ends, dense, known, exact);
             out[3 * k..3 * k + 3].copy_from_slice(&record.figures());
         }
     }
@@ -227,7 +246,7 @@ impl Summary {
             && Watched::ALL
                 .iter()
                 .zip(&self.records)
-                .all(|(w, r)| r.is_valid(w.measure(), self.until) && r.time >= -bound)
+                .all(|(w, r)| r.is_valid(w.track(), self.until) && r.time >= -bound)
     }
 }
 
@@ -323,7 +342,7 @@ impl StepBounds {
             let band = SETTLING_SHARE * r.peak.abs();
             if hi.is_nan() || hi > 0.99 * r.peak {
                 self.open.insert(k);
-            } else if hi * (1.0 + MARGIN) < band {
+            } else if !Watched::ALL[k].settles() || hi * (1.0 + MARGIN) < band {
             } else if lo >= band * (1.0 + MARGIN) {
                 self.above.insert(k);
             } else {

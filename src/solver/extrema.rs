@@ -180,8 +180,18 @@ pub enum Measure {
     Max,
 }
 
+/// What a record keeps of its quantity: the peak by `measure` and its time, and, if
+/// `settling`, the settling time (otherwise `last_above` stays at the record's start and no
+/// crossing of the band is located).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Track {
+    pub measure: Measure,
+    pub settling: bool,
+}
+
 /// The running record of one quantity: its peak, the first time of the peak, and the last
-/// time it stood at or above `SETTLING_SHARE` of the peak (as far as known).
+/// time it stood at or above `SETTLING_SHARE` of the peak (as far as known; the record's
+/// start where its [`Track`] does not ask for the settling).
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Record {
     pub peak: f64,
@@ -334,8 +344,8 @@ impl<'a, const N: usize> Components<'a, N> {
     }
 }
 
-fn measured(m: Measure, f: f64) -> f64 {
-    match m {
+fn measured(m: Track, f: f64) -> f64 {
+    match m.measure {
         Measure::Abs => f.abs(),
         Measure::Max => f,
     }
@@ -343,7 +353,7 @@ fn measured(m: Measure, f: f64) -> f64 {
 
 impl Record {
     /// A record starting at one point.
-    pub fn start<const N: usize>(w: &Linear<N>, m: Measure, p: &Point<N>) -> Self {
+    pub fn start<const N: usize>(w: &Linear<N>, m: Track, p: &Point<N>) -> Self {
         Self {
             peak: measured(m, w.value(p.y, p.dy)),
             time: p.t,
@@ -359,13 +369,13 @@ impl Record {
     }
 
     /// Takes in a point on its own (an event's one-sided limit, a Model Exchange step).
-    pub fn point<const N: usize>(&mut self, w: &Linear<N>, m: Measure, p: &Point<N>) {
+    pub fn point<const N: usize>(&mut self, w: &Linear<N>, m: Track, p: &Point<N>) {
         let v = measured(m, w.value(p.y, p.dy));
         if !v.is_finite() {
             return;
         }
         self.offer(v, p.t);
-        if v.abs() >= SETTLING_SHARE * self.peak.abs() {
+        if m.settling && v.abs() >= SETTLING_SHARE * self.peak.abs() {
             self.last_above = p.t;
         }
     }
@@ -380,7 +390,7 @@ impl Record {
     pub fn step<const N: usize>(
         &mut self,
         w: &Linear<N>,
-        m: Measure,
+        m: Track,
         ends: [(f64, f64, f64); 2],
         dense: &dyn Dense<N>,
         known: Known<'_>,
@@ -388,7 +398,7 @@ impl Record {
     ) {
         let [(t0, f0, s0), (t1, f1, s1)] = ends;
         // An interior extremum where the slope changes sign (a maximum of f only, for Max).
-        let turns = match m {
+        let turns = match m.measure {
             Measure::Abs => (s0 > 0.0 && s1 < 0.0) || (s0 < 0.0 && s1 > 0.0),
             Measure::Max => s0 > 0.0 && s1 < 0.0,
         };
@@ -399,8 +409,10 @@ impl Record {
         // unless |f| falls into the band.
         self.offer(measured(m, f0), t0);
         self.offer(measured(m, f1), t1);
-        let band = SETTLING_SHARE * self.peak.abs();
-        self.settle(w, band, (t0, f0), (t1, f1), &mut { known }, dense);
+        if m.settling {
+            let band = SETTLING_SHARE * self.peak.abs();
+            self.settle(w, band, (t0, f0), (t1, f1), &mut { known }, dense);
+        }
     }
 
     /// A stretch with a turn inside: located where it can change the records.
@@ -408,7 +420,7 @@ impl Record {
     fn turning<const N: usize>(
         &mut self,
         w: &Linear<N>,
-        m: Measure,
+        m: Track,
         ends: [(f64, f64, f64); 2],
         dense: &dyn Dense<N>,
         known: Known<'_>,
@@ -436,22 +448,24 @@ impl Record {
         for &(t, f) in &pieces {
             self.offer(measured(m, f), t);
         }
-        let band = SETTLING_SHARE * self.peak.abs();
-        self.settle(w, band, pieces[0], pieces[1], &mut known, dense);
-        self.settle(w, band, pieces[1], pieces[2], &mut known, dense);
+        if m.settling {
+            let band = SETTLING_SHARE * self.peak.abs();
+            self.settle(w, band, pieces[0], pieces[1], &mut known, dense);
+            self.settle(w, band, pieces[1], pieces[2], &mut known, dense);
+        }
     }
 
     /// Whether a turn inside a step, between values `f0` and `f1` at its ends, can change the
     /// records. The turn's value is at most the bound of |f| on the step: at most 0.99 of
     /// the peak, it neither sets a new peak nor calls for the exact rate there, and the
-    /// settling depends on it only if |f1| lies inside the band and the bound does not.
-    /// (The coarse bound Σ |c_j| first, which settles most turns; the Bernstein one where it
-    /// does not.)
-    fn turn_matters(&self, m: Measure, f: &Along, f0: f64, f1: f64) -> bool {
+    /// settling (if tracked) depends on it only if |f1| lies inside the band and the bound
+    /// does not. (The coarse bound Σ |c_j| first, which settles most turns; the Bernstein
+    /// one where it does not.)
+    fn turn_matters(&self, m: Track, f: &Along, f0: f64, f1: f64) -> bool {
         let peak = self.peak.max(measured(m, f0)).max(measured(m, f1));
         let band = SETTLING_SHARE * peak.abs();
-        let matters =
-            |bound: f64| !(bound <= 0.99 * self.peak && (f1.abs() >= band || bound < band));
+        let settled = |bound: f64| !m.settling || f1.abs() >= band || bound < band;
+        let matters = |bound: f64| !(bound <= 0.99 * self.peak && settled(bound));
         matters(f.poly.coarse_bound()) && matters(f.poly.bound())
     }
 
@@ -501,10 +515,10 @@ impl Record {
 
     /// Whether the record is a possible one of a run whose records reach `until` (finite, a
     /// non-negative peak of |f|, its times at most `until`).
-    pub fn is_valid(&self, m: Measure, until: f64) -> bool {
+    pub fn is_valid(&self, m: Track, until: f64) -> bool {
         let finite = self.peak.is_finite() && self.time.is_finite() && self.last_above.is_finite();
         finite
-            && (m == Measure::Max || self.peak >= 0.0)
+            && (m.measure == Measure::Max || self.peak >= 0.0)
             && self.time <= until
             && self.last_above <= until
     }
