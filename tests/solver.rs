@@ -347,13 +347,46 @@ impl OdeSystem<2> for Damped {
     }
 }
 
+/// Records taken in along the steps of a decaying oscillation at relative tolerance `rtol`:
+/// (peak, its time, settling time) of one that tracks the settling, and of one that does not.
+fn damped_records(rtol: f64) -> [(f64, f64, f64); 2] {
+    use shorad_launch::solver::extrema::{Known, Linear, Measure, Point, Record, Track};
+    let f = Linear::state(0);
+    let y0 = V2::new(0.0, OMEGA);
+    let dy0 = Damped.rhs(0.0, &y0);
+    let start = Point {
+        t: 0.0,
+        y: &y0,
+        dy: &dy0,
+    };
+    let tracks = [true, false].map(|settling| Track {
+        measure: Measure::Abs,
+        settling,
+    });
+    let mut records = tracks.map(|m| Record::start(&f, m, &start));
+    let mut s = Tsit5::new(tol(rtol), 0.0, y0);
+    s.restart(&Damped, 0.0, y0);
+    while s.t() < 3.0 {
+        let (t0, y_start, dy_start) = (s.t(), *s.y(), *s.derivative());
+        s.step(&Damped, 3.0).unwrap();
+        let (t1, y_end, dy_end) = (s.t(), *s.y(), *s.derivative());
+        let ends = [(t0, y_start[0], dy_start[0]), (t1, y_end[0], dy_end[0])];
+        for (r, m) in records.iter_mut().zip(tracks) {
+            let mut exact = |t: f64, y: &V2| Damped.rhs(t, y);
+            r.step(&f, m, ends, &s, Known::default(), &mut exact);
+        }
+    }
+    records.map(|r| (r.peak, r.time, r.last_above))
+}
+
 /// A record taken in along the steps of a decaying oscillation finds the analytic peak of
 /// |x|, its time and the 5 % settling time (the last time |x| is at or above 5 % of the
-/// peak, found on the closed form by a fine scan and bisection); a record that does not
-/// track the settling finds the same peak and time, and keeps its start as `last_above`.
+/// peak, found on the closed form by a fine scan and bisection), at a tight tolerance and at
+/// loose ones (whose long steps hold the last lobe above the band inside one step, between
+/// ends inside it: the turn there decides the settling time); a record that does not track
+/// the settling finds the same peak and time to the bit, and keeps its start as `last_above`.
 #[test]
 fn records_find_the_analytic_peak_and_settling_time() {
-    use shorad_launch::solver::extrema::{Known, Linear, Measure, Point, Record, Track};
     let wd = OMEGA * (1.0 - ZETA * ZETA).sqrt();
     let x = |t: f64| OMEGA / wd * (-ZETA * OMEGA * t).exp() * (wd * t).sin();
     // The first maximum, where x' = 0: tan(ω_d t) = ω_d / (ζω).
@@ -380,51 +413,76 @@ fn records_find_the_analytic_peak_and_settling_time() {
         }
     }
     let settle = lo;
-    let f = Linear::state(0);
-    let y0 = V2::new(0.0, OMEGA);
-    let dy0 = Damped.rhs(0.0, &y0);
-    let start = Point {
-        t: 0.0,
-        y: &y0,
-        dy: &dy0,
-    };
-    let tracks = [true, false].map(|settling| Track {
-        measure: Measure::Abs,
-        settling,
-    });
-    let mut records = tracks.map(|m| Record::start(&f, m, &start));
-    let mut s = Tsit5::new(tol(1e-10), 0.0, y0);
-    s.restart(&Damped, 0.0, y0);
-    while s.t() < 3.0 {
-        let (t0, y_start, dy_start) = (s.t(), *s.y(), *s.derivative());
-        s.step(&Damped, 3.0).unwrap();
-        let (t1, y_end, dy_end) = (s.t(), *s.y(), *s.derivative());
-        let ends = [(t0, y_start[0], dy_start[0]), (t1, y_end[0], dy_end[0])];
-        for (r, m) in records.iter_mut().zip(tracks) {
-            let mut exact = |t: f64, y: &V2| Damped.rhs(t, y);
-            r.step(&f, m, ends, &s, Known::default(), &mut exact);
+    for (rtol, close) in [(1e-10, 1e-9), (1e-5, 1e-5), (1e-4, 1e-4), (1e-3, 1e-3)] {
+        let [tracking, peaks_only] = damped_records(rtol);
+        let (p, t, s) = tracking;
+        println!("rtol {rtol:e}: peak {p:.12} at {t:.9} s, settled at {s:.9} s");
+        assert!((p - peak).abs() <= close * peak, "peak {p} vs {peak}");
+        assert!((t - t_peak).abs() <= 100.0 * close, "time {t} vs {t_peak}");
+        assert!(
+            (s - settle).abs() <= 100.0 * close,
+            "settling {s} vs {settle}"
+        );
+        assert_eq!(
+            (p.to_bits(), t.to_bits()),
+            (peaks_only.0.to_bits(), peaks_only.1.to_bits()),
+            "the same peak and time with or without the settling"
+        );
+        assert_eq!(peaks_only.2, 0.0, "not tracked: the start");
+    }
+    println!("analytic: peak {peak:.12} at {t_peak:.9} s, settled at {settle:.9} s");
+}
+
+/// One step (t in [0, 1]) along which f = 0.025 + 0.2 t (1 − t): both ends inside the band of
+/// a peak of 1 (0.05), a lobe above it (0.075 at t = 1/2) in between.
+struct Bump;
+impl Bump {
+    const A: f64 = 0.025;
+    const B: f64 = 0.2;
+}
+impl shorad_launch::solver::extrema::Dense<1> for Bump {
+    fn jet(&self, t: f64) -> [SVector<f64, 1>; 3] {
+        let (a, b) = (Self::A, Self::B);
+        [a + b * t * (1.0 - t), b * (1.0 - 2.0 * t), -2.0 * b].map(|v| SVector::from([v]))
+    }
+    fn component(&self, _k: usize) -> shorad_launch::solver::extrema::Along {
+        use shorad_launch::solver::polynomial::Poly;
+        shorad_launch::solver::extrema::Along {
+            t0: 0.0,
+            h: 1.0,
+            poly: Poly([Self::A, Self::B, -Self::B, 0.0, 0.0]),
         }
     }
-    for r in &records {
+}
+
+/// A turn inside a step whose ends lie inside the band but whose lobe rises above it decides
+/// the settling time: it becomes the lobe's fall through the band, t = (1 + √½) / 2 (from
+/// 0.025 + 0.2 t (1 − t) = 0.05); a record that does not track the settling keeps its start,
+/// and no record takes the lobe (below 0.99 of the peak) as a peak.
+#[test]
+fn a_lobe_above_the_band_inside_one_step_settles_at_its_fall() {
+    use shorad_launch::solver::extrema::{Dense, Known, Linear, Measure, Record, Track};
+    let f = Linear::<1>::state(0);
+    let ends = [(0.0, Bump::A, Bump::B), (1.0, Bump::A, -Bump::B)];
+    let fall = (1.0 + 0.5f64.sqrt()) / 2.0;
+    for settling in [true, false] {
+        let m = Track {
+            measure: Measure::Abs,
+            settling,
+        };
+        let mut r = Record {
+            peak: 1.0,
+            time: 0.0,
+            last_above: 0.0,
+        };
+        let mut exact = |t: f64, _y: &SVector<f64, 1>| Bump.jet(t)[1];
+        r.step(&f, m, ends, &Bump, Known::default(), &mut exact);
+        assert_eq!((r.peak, r.time), (1.0, 0.0), "the lobe is no peak");
+        let expected = if settling { fall } else { 0.0 };
         assert!(
-            (r.peak - peak).abs() <= 1e-9 * peak,
-            "peak {} vs {peak}",
-            r.peak
-        );
-        assert!(
-            (r.time - t_peak).abs() <= 1e-7,
-            "time {} vs {t_peak}",
-            r.time
+            (r.last_above - expected).abs() <= 1e-11,
+            "settling {settling}: last above {} vs {expected}",
+            r.last_above
         );
     }
-    assert!(
-        (records[0].last_above - settle).abs() <= 1e-9,
-        "settling {} vs {settle}",
-        records[0].last_above
-    );
-    assert_eq!(records[1].last_above, 0.0, "not tracked: the start");
-    println!(
-        "peak {peak:.12} at {t_peak:.9} s, settled at {settle:.9} s; found {:.12} at {:.9}, {:.9}",
-        records[0].peak, records[0].time, records[0].last_above
-    );
 }

@@ -183,7 +183,8 @@ impl Summary {
     /// records at the step's start (these; `bounds` classified for them,
     /// [`StepBounds::classify`]), for the quantities whose records the bounds settle: below
     /// 0.99 of its peak throughout, a quantity neither sets a peak nor (a uses-rate one) calls
-    /// for the exact rate; inside the band throughout, its settling time stays; outside it
+    /// for the exact rate (and one whose settling is not tracked keeps its records); inside
+    /// the band throughout, a settling time stays; outside it
     /// throughout, the settling time (or, with its value at the end at or above the band,
     /// whatever the turns) is the stretch's end. These are the figures the stretch would give,
     /// written into `out`; returns the quantities the bounds leave open, to be taken in by
@@ -287,8 +288,9 @@ pub struct StepBounds {
     roots: [Roots; WATCHED],
     /// What the bounds settle of the records at a read inside the step, for records with the
     /// peaks `settled_for` at the step's start (all it depends on; the peak, and so the
-    /// band, stays below 0.99 of the peak): a quantity in none of the sets lies inside the
-    /// band throughout (its records stay); `above`, at or above it throughout (the settling
+    /// band, stays below 0.99 of the peak): a quantity in none of the sets keeps its records
+    /// (it settles and lies inside the band throughout, or it does not settle,
+    /// [`Watched::settles`]); `above`, at or above the band throughout (the settling
     /// time is the read's time); `above_if`, above it at the read's time if |f| there, less
     /// the margin, reaches `band` (the band with its margin), else open; `open`, left to the
     /// stretch on the quantity's polynomial.
