@@ -629,6 +629,29 @@ fn bad_inputs_are_refused_with_a_reason() {
     );
 }
 
+/// A step starts where the last one ended, to within the rounding of a master's sum of its
+/// steps (1e-12 of the time, at least 1e-12 s), and not beyond.
+#[test]
+fn a_step_starts_where_the_last_ended_to_rounding() {
+    let log = Log::new();
+    let c = ready(&log, Some(3.0));
+    assert_eq!(do_step(c, 0.0, 0.1), fmi2OK);
+    assert_eq!(do_step(c, 0.1, 0.1), fmi2OK, "exactly there");
+    assert_eq!(do_step(c, 0.2 + 5e-13, 0.1), fmi2OK, "5e-13 s off");
+    // That step ended at 0.3 + 5e-13: the next may start 9e-13 s before.
+    assert_eq!(do_step(c, 0.3 - 4e-13, 0.1), fmi2OK, "9e-13 s before");
+    refused(
+        &log,
+        c,
+        do_step(c, 0.4 + 2e-12, 0.1),
+        &[
+            "currentCommunicationPoint 0.400000000002",
+            "not where the last step ended",
+        ],
+    );
+    free(c);
+}
+
 #[test]
 fn each_parameter_out_of_range_is_named_with_value_and_range() {
     let log = Log::new();

@@ -243,8 +243,9 @@ impl<M: Model> Instance<M> {
         if !(h > 0.0 && h <= f64::MAX) {
             return Err(format!("communicationStepSize {h} is not finite and > 0").into());
         }
-        let slack = 1e-12 * self.time.abs().max(1.0);
-        if (t - self.time).abs() > slack {
+        // Exactly where the last step ended, as a master that passes its own sum of the
+        // steps most often is; else within the slack of the rounding of that sum.
+        if t != self.time && (t - self.time).abs() > 1e-12 * self.time.abs().max(1.0) {
             return Err(format!(
                 "currentCommunicationPoint {t} is not where the last step ended ({})",
                 self.time
