@@ -184,6 +184,69 @@ fn the_closed_form_after_exit_is_the_general_assembly_solved() {
 }
 
 #[test]
+fn the_closed_form_on_the_tube_is_the_general_assembly() {
+    // Model::tube_equations (M and f while the missile is on its stop or in the tube, the
+    // path of the derivative there) against the general assembly of equations_of, every entry,
+    // at random states (the missile anywhere along the tube, moving either way), times through
+    // the thrust law, ground inputs and parameter sets, in both phases.
+    let mut rng = Rng::new(13);
+    for set in 0..20 {
+        let mut p = Params::default();
+        if set > 0 {
+            p.stand_m *= rng.uniform(0.5, 2.0);
+            p.sight_m *= rng.uniform(0.5, 2.0);
+            p.sight_h *= rng.uniform(0.2, 2.0);
+            p.stand_j *= rng.uniform(0.5, 2.0);
+            p.sight_j *= rng.uniform(0.5, 2.0);
+            p.legs_k2 *= rng.uniform(0.3, 3.0);
+            p.legs_c1 *= rng.uniform(0.3, 3.0);
+            p.sight_c *= rng.uniform(0.3, 3.0);
+            p.recoil = rng.uniform(0.0, 1.0);
+            p.elevation = rng.uniform(0.2, 1.5);
+        }
+        let model = Model::new(p).unwrap();
+        for _ in 0..50 {
+            let q = [
+                rng.uniform(-0.2, 0.2),
+                rng.uniform(-0.5, 0.5),
+                rng.uniform(-0.5, 0.5),
+                rng.uniform(0.0, 1.5),
+            ];
+            let qd = [
+                rng.uniform(-2.0, 2.0),
+                rng.uniform(-4.0, 4.0),
+                rng.uniform(-10.0, 10.0),
+                rng.uniform(-5.0, 60.0),
+            ];
+            let x = state(q, qd);
+            let inp = ground_inputs(&mut rng);
+            let t = rng.uniform(0.0, 1.2);
+            for phase in [Phase::Held, Phase::InTube] {
+                let general = model.equations(t, &x, phase, &inp);
+                let fast = model.tube_equations(t.into(), &x, &inp);
+                let (m, f) = (general.mass.amax(), general.force.amax());
+                for i in 0..4 {
+                    for j in 0..4 {
+                        assert!(
+                            (fast.mass[(i, j)] - general.mass[(i, j)]).abs() <= 1e-13 * m,
+                            "set {set}, M[{i}][{j}]: {} vs {}",
+                            fast.mass[(i, j)],
+                            general.mass[(i, j)]
+                        );
+                    }
+                    assert!(
+                        (fast.force[i] - general.force[i]).abs() <= 1e-12 * f,
+                        "set {set}, f[{i}]: {} vs {}",
+                        fast.force[i],
+                        general.force[i]
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
 fn the_outputs_after_exit_in_closed_form_are_those_of_the_general_assembly() {
     // Model::outputs after the exit (closed-form accelerations and leg forces) against
     // Model::outputs_assembled (configuration, assembly, solve), every field, at random

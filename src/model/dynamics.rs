@@ -262,7 +262,7 @@ impl Model {
         self.accelerations_in_tube(t.into(), x, phase, inp)
     }
 
-    /// [`Model::accelerations`] before the exit, from the general assembly.
+    /// [`Model::accelerations`] before the exit, from the equations in closed form.
     fn accelerations_in_tube(
         &self,
         t: Instant,
@@ -270,7 +270,7 @@ impl Model {
         phase: Phase,
         inp: &Inputs,
     ) -> Option<Accelerations> {
-        let eq = self.equations(t, x, phase, inp);
+        let eq = self.tube_equations(t, x, inp);
         let frozen = phase.frozen();
         let qdd = eq.solve(frozen)?;
         let stop_reaction = if phase == Phase::Held {
@@ -279,6 +279,46 @@ impl Model {
             0.0
         };
         Some(Accelerations { qdd, stop_reaction })
+    }
+
+    /// M and f while the missile is on the tube (on its stop or in the tube), in closed form:
+    /// the entries of [eq:mass-matrix] and [eq:rhs] with the thrust of [eq:thrust-force], the
+    /// assembly of `equations_of` for stand, sight and missile written out (ψ = θ₀ + φ_v, δ =
+    /// ψ − φ_p; S₁, S₂, S₃ the element forces). tests/physics.rs holds it to the assembly.
+    pub fn tube_equations(&self, t: Instant, x: &State, inp: &Inputs) -> Equations {
+        let p = &self.params;
+        let (phi, phi_v, x_r) = (x[PHI_P], x[PHI_V], x[X_R]);
+        let (w, w_v, v_r) = (x[4 + PHI_P], x[4 + PHI_V], x[4 + X_R]);
+        let (sp, cp) = super::kinematics::sin_cos(phi);
+        let (spsi, cpsi) = (p.elevation + phi_v).sin_cos();
+        let (sd, cd) = (spsi * cp - cpsi * sp, cpsi * cp + spsi * sp);
+        let motor = self.schedule.motor(t);
+        let (m_r, h, g) = (motor.mass, p.sight_h, p.g);
+        let (m_all, m_vr) = (p.stand_m + p.sight_m + m_r, p.sight_m + m_r);
+        let [s1, s2, s3] = self.exited_forces(x, inp);
+        let free = (1.0 - p.recoil) * motor.thrust;
+        let (m12, m13, m14) = (-m_vr * h * sp, m_r * x_r * cpsi, m_r * spsi);
+        let (m23, m24) = (m_r * h * x_r * sd, -m_r * h * cd);
+        #[rustfmt::skip]
+        let mass = Matrix4::new(
+            m_all, m12, m13, m14,
+            m12, p.stand_j + m_vr * h * h, m23, m24,
+            m13, m23, p.sight_j + motor.inertia + m_r * x_r * x_r, 0.0,
+            m14, m24, 0.0, m_r,
+        );
+        let (ww, wv2, vw) = (w * w, w_v * w_v, v_r * w_v);
+        let force = Vector4::new(
+            -s1 - s2 - m_all * g + m_vr * h * cp * ww + m_r * x_r * spsi * wv2
+                - 2.0 * m_r * cpsi * vw
+                + free * spsi,
+            -p.legs_l1 * s1 + p.legs_l2 * s2 + s3 + m_vr * g * h * sp
+                - m_r * h * x_r * cd * wv2
+                - 2.0 * m_r * h * sd * vw
+                - free * h * cd,
+            -s3 - m_r * g * x_r * cpsi + m_r * h * x_r * cd * ww - 2.0 * m_r * x_r * vw,
+            motor.thrust - m_r * g * spsi + m_r * h * sd * ww + m_r * x_r * wv2,
+        );
+        Equations { mass, force }
     }
 
     /// q̈ after the exit [eq:exited], in closed form: the assembly of `equations_of` for the
