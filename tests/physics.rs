@@ -144,6 +144,28 @@ fn exited_equations_match_the_separately_derived_three_dof_form() {
     }
 }
 
+/// Parameter set `set` of a closed-form test: the defaults first, then the masses, inertias,
+/// hinge height, every spring and damper, the recoil share and the elevation drawn around them.
+fn varied_params(rng: &mut Rng, set: usize) -> Params {
+    let mut p = Params::default();
+    if set > 0 {
+        p.stand_m *= rng.uniform(0.5, 2.0);
+        p.sight_m *= rng.uniform(0.5, 2.0);
+        p.sight_h *= rng.uniform(0.2, 2.0);
+        p.stand_j *= rng.uniform(0.5, 2.0);
+        p.sight_j *= rng.uniform(0.5, 2.0);
+        p.legs_k1 *= rng.uniform(0.3, 3.0);
+        p.legs_k2 *= rng.uniform(0.3, 3.0);
+        p.legs_c1 *= rng.uniform(0.3, 3.0);
+        p.legs_c2 *= rng.uniform(0.3, 3.0);
+        p.sight_k *= rng.uniform(0.3, 3.0);
+        p.sight_c *= rng.uniform(0.3, 3.0);
+        p.recoil = rng.uniform(0.0, 1.0);
+        p.elevation = rng.uniform(0.2, 1.5);
+    }
+    p
+}
+
 #[test]
 fn the_closed_form_after_exit_is_the_general_assembly_solved() {
     // Model::exited_accelerations (the fast path of the derivative after the exit) against
@@ -151,17 +173,7 @@ fn the_closed_form_after_exit_is_the_general_assembly_solved() {
     // inputs and parameter sets.
     let mut rng = Rng::new(11);
     for set in 0..20 {
-        let mut p = Params::default();
-        if set > 0 {
-            p.stand_m *= rng.uniform(0.5, 2.0);
-            p.sight_m *= rng.uniform(0.5, 2.0);
-            p.sight_h *= rng.uniform(0.2, 2.0);
-            p.legs_k1 *= rng.uniform(0.3, 3.0);
-            p.legs_c2 *= rng.uniform(0.3, 3.0);
-            p.sight_k *= rng.uniform(0.3, 3.0);
-            p.stand_j *= rng.uniform(0.5, 2.0);
-        }
-        let model = Model::new(p).unwrap();
+        let model = Model::new(varied_params(&mut rng, set)).unwrap();
         for _ in 0..50 {
             let (q, qd) = exited_state(&mut rng);
             let x = state(q, qd);
@@ -191,20 +203,7 @@ fn the_closed_form_on_the_tube_is_the_general_assembly() {
     // the thrust law, ground inputs and parameter sets, in both phases.
     let mut rng = Rng::new(13);
     for set in 0..20 {
-        let mut p = Params::default();
-        if set > 0 {
-            p.stand_m *= rng.uniform(0.5, 2.0);
-            p.sight_m *= rng.uniform(0.5, 2.0);
-            p.sight_h *= rng.uniform(0.2, 2.0);
-            p.stand_j *= rng.uniform(0.5, 2.0);
-            p.sight_j *= rng.uniform(0.5, 2.0);
-            p.legs_k2 *= rng.uniform(0.3, 3.0);
-            p.legs_c1 *= rng.uniform(0.3, 3.0);
-            p.sight_c *= rng.uniform(0.3, 3.0);
-            p.recoil = rng.uniform(0.0, 1.0);
-            p.elevation = rng.uniform(0.2, 1.5);
-        }
-        let model = Model::new(p).unwrap();
+        let model = Model::new(varied_params(&mut rng, set)).unwrap();
         for _ in 0..50 {
             let q = [
                 rng.uniform(-0.2, 0.2),
@@ -264,13 +263,8 @@ fn the_outputs_after_exit_in_closed_form_are_those_of_the_general_assembly() {
         sight_w: 0.05,
     };
     for set in 0..20 {
-        let mut p = Params::default();
+        let mut p = varied_params(&mut rng, set);
         if set > 0 {
-            p.stand_m *= rng.uniform(0.5, 2.0);
-            p.sight_m *= rng.uniform(0.5, 2.0);
-            p.legs_k2 *= rng.uniform(0.3, 3.0);
-            p.legs_c1 *= rng.uniform(0.3, 3.0);
-            p.sight_c *= rng.uniform(0.3, 3.0);
             p.sensor_along = rng.uniform(-0.5, 0.5);
         }
         let model = Model::new(p).unwrap();
