@@ -30,6 +30,23 @@ fn ground_inputs(rng: &mut Rng) -> Inputs {
     }
 }
 
+/// A random state with the missile on the tube: anywhere along it, moving either way.
+fn tube_state(rng: &mut Rng) -> ([f64; 4], [f64; 4]) {
+    let q = [
+        rng.uniform(-0.2, 0.2),
+        rng.uniform(-0.5, 0.5),
+        rng.uniform(-0.5, 0.5),
+        rng.uniform(0.0, 1.5),
+    ];
+    let qd = [
+        rng.uniform(-2.0, 2.0),
+        rng.uniform(-4.0, 4.0),
+        rng.uniform(-10.0, 10.0),
+        rng.uniform(-5.0, 60.0),
+    ];
+    (q, qd)
+}
+
 fn exited_state(rng: &mut Rng) -> ([f64; 4], [f64; 4]) {
     let q = [
         rng.uniform(-0.2, 0.2),
@@ -205,24 +222,15 @@ fn the_closed_form_on_the_tube_is_the_general_assembly() {
     for set in 0..20 {
         let model = Model::new(varied_params(&mut rng, set)).unwrap();
         for _ in 0..50 {
-            let q = [
-                rng.uniform(-0.2, 0.2),
-                rng.uniform(-0.5, 0.5),
-                rng.uniform(-0.5, 0.5),
-                rng.uniform(0.0, 1.5),
-            ];
-            let qd = [
-                rng.uniform(-2.0, 2.0),
-                rng.uniform(-4.0, 4.0),
-                rng.uniform(-10.0, 10.0),
-                rng.uniform(-5.0, 60.0),
-            ];
+            let (q, qd) = tube_state(&mut rng);
             let x = state(q, qd);
             let inp = ground_inputs(&mut rng);
             let t = rng.uniform(0.0, 1.2);
             for phase in [Phase::Held, Phase::InTube] {
                 let general = model.equations(t, &x, phase, &inp);
-                let fast = model.tube_equations(t.into(), &x, &inp);
+                let motor = model.schedule.motor(t);
+                let trig = (q[1].sin(), q[1].cos());
+                let fast = model.tube_equations(&x, &inp, motor, trig);
                 let (m, f) = (general.mass.amax(), general.force.amax());
                 for i in 0..4 {
                     for j in 0..4 {
@@ -246,10 +254,11 @@ fn the_closed_form_on_the_tube_is_the_general_assembly() {
 }
 
 #[test]
-fn the_outputs_after_exit_in_closed_form_are_those_of_the_general_assembly() {
-    // Model::outputs after the exit (closed-form accelerations and leg forces) against
+fn the_outputs_in_closed_form_are_those_of_the_general_assembly() {
+    // Model::outputs (closed-form accelerations and leg forces in every phase) against
     // Model::outputs_assembled (configuration, assembly, solve), every field, at random
-    // states, ground inputs and parameter sets.
+    // states (on the tube at random times, or after the exit), ground inputs and parameter
+    // sets.
     let mut rng = Rng::new(12);
     let exit = shorad_launch::model::ExitValues {
         time: 0.05,
@@ -268,12 +277,21 @@ fn the_outputs_after_exit_in_closed_form_are_those_of_the_general_assembly() {
             p.sensor_along = rng.uniform(-0.5, 0.5);
         }
         let model = Model::new(p).unwrap();
-        for _ in 0..50 {
-            let (q, qd) = exited_state(&mut rng);
+        for draw in 0..150 {
+            let phase = [Phase::Held, Phase::InTube, Phase::Exited][draw % 3];
+            let (q, qd) = if phase == Phase::Exited {
+                exited_state(&mut rng)
+            } else {
+                tube_state(&mut rng)
+            };
             let x = state(q, qd);
             let inp = ground_inputs(&mut rng);
-            let fast = model.outputs(1.0, &x, Phase::Exited, &inp, Some(&exit));
-            let general = model.outputs_assembled(1.0, &x, Phase::Exited, &inp, Some(&exit));
+            let (t, exit) = match phase {
+                Phase::Exited => (1.0, Some(&exit)),
+                _ => (rng.uniform(0.0, 1.2), None),
+            };
+            let fast = model.outputs(t, &x, phase, &inp, exit);
+            let general = model.outputs_assembled(t, &x, phase, &inp, exit);
             let pairs = [
                 ("stand.a", fast.stand_a, general.stand_a),
                 ("stand.alpha", fast.stand_alpha, general.stand_alpha),
@@ -285,11 +303,13 @@ fn the_outputs_after_exit_in_closed_form_are_those_of_the_general_assembly() {
                 ("missile.a", fast.missile_a, general.missile_a),
                 ("motor.thrust", fast.thrust, general.thrust),
                 ("missile.m", fast.missile_m, general.missile_m),
+                ("missile.j", fast.missile_j, general.missile_j),
+                ("der(missile.v)", fast.der_missile_v, general.der_missile_v),
             ];
             for (name, a, b) in pairs {
                 assert!(
                     (a - b).abs() <= 1e-12 * (1.0 + b.abs()),
-                    "set {set}, {name}: {a} vs {b}"
+                    "set {set}, {phase:?}, {name}: {a} vs {b}"
                 );
             }
             assert_eq!(
@@ -300,6 +320,10 @@ fn the_outputs_after_exit_in_closed_form_are_those_of_the_general_assembly() {
                     general.missile_x,
                     general.phase
                 )
+            );
+            assert_eq!(
+                (fast.der_missile_x, fast.exit),
+                (general.der_missile_x, general.exit)
             );
         }
     }

@@ -270,7 +270,8 @@ impl Model {
         phase: Phase,
         inp: &Inputs,
     ) -> Option<Accelerations> {
-        let eq = self.tube_equations(t, x, inp);
+        let (motor, trig) = (self.schedule.motor(t), super::kinematics::sin_cos(x[PHI_P]));
+        let eq = self.tube_equations(x, inp, motor, trig);
         let frozen = phase.frozen();
         let qdd = eq.solve(frozen)?;
         let stop_reaction = if phase == Phase::Held {
@@ -284,15 +285,20 @@ impl Model {
     /// M and f while the missile is on the tube (on its stop or in the tube), in closed form:
     /// the entries of [eq:mass-matrix] and [eq:rhs] with the thrust of [eq:thrust-force], the
     /// assembly of `equations_of` for stand, sight and missile written out (ψ = θ₀ + φ_v, δ =
-    /// ψ − φ_p; S₁, S₂, S₃ the element forces). tests/physics.rs holds it to the assembly.
-    pub fn tube_equations(&self, t: Instant, x: &State, inp: &Inputs) -> Equations {
+    /// ψ − φ_p; S₁, S₂, S₃ the element forces), with the motor's state `motor` at the time
+    /// and `(sp, cp)` the sine and cosine of φ_p. tests/physics.rs holds it to the assembly.
+    pub fn tube_equations(
+        &self,
+        x: &State,
+        inp: &Inputs,
+        motor: MotorState,
+        (sp, cp): (f64, f64),
+    ) -> Equations {
         let p = &self.params;
-        let (phi, phi_v, x_r) = (x[PHI_P], x[PHI_V], x[X_R]);
+        let (phi_v, x_r) = (x[PHI_V], x[X_R]);
         let (w, w_v, v_r) = (x[4 + PHI_P], x[4 + PHI_V], x[4 + X_R]);
-        let (sp, cp) = super::kinematics::sin_cos(phi);
         let (spsi, cpsi) = (p.elevation + phi_v).sin_cos();
         let (sd, cd) = (spsi * cp - cpsi * sp, cpsi * cp + spsi * sp);
-        let motor = self.schedule.motor(t);
         let (m_r, h, g) = (motor.mass, p.sight_h, p.g);
         let (m_all, m_vr) = (p.stand_m + p.sight_m + m_r, p.sight_m + m_r);
         let [s1, s2, s3] = self.exited_forces(x, inp);
@@ -329,16 +335,21 @@ impl Model {
     /// (tests/physics.rs holds it to the general assembly.)
     #[inline]
     pub fn exited_accelerations(&self, x: &State, inp: &Inputs) -> Option<Vector4<f64>> {
-        self.exited_dynamics(x, inp).map(|(qdd, _)| qdd)
+        let trig = super::kinematics::sin_cos(x[PHI_P]);
+        self.exited_dynamics(x, inp, trig).map(|(qdd, _)| qdd)
     }
 
     /// The accelerations after the exit and the element forces they come from (for the
-    /// outputs, which carry both).
+    /// outputs, which carry both); `(s, c)` the sine and cosine of φ_p.
     #[inline]
-    pub fn exited_dynamics(&self, x: &State, inp: &Inputs) -> Option<(Vector4<f64>, [f64; 3])> {
+    pub fn exited_dynamics(
+        &self,
+        x: &State,
+        inp: &Inputs,
+        (s, c): (f64, f64),
+    ) -> Option<(Vector4<f64>, [f64; 3])> {
         let p = &self.params;
-        let (phi, w) = (x[PHI_P], x[4 + PHI_P]);
-        let (s, c) = super::kinematics::sin_cos(phi);
+        let w = x[4 + PHI_P];
         let (m_p, m_v, h) = (p.stand_m, p.sight_m, p.sight_h);
         let [s1, s2, s3] = self.exited_forces(x, inp);
         let f_y = -(m_p + m_v) * p.g + m_v * h * w * w * c - s1 - s2;

@@ -121,17 +121,32 @@ impl Model {
         inp: &Inputs,
         exit: Option<&ExitValues>,
     ) -> Outputs {
-        if phase == Phase::Exited {
-            if let Some((qdd, [s1, s2, _])) = self.exited_dynamics(x, inp) {
-                let exit = exit.copied().unwrap_or_default();
-                return self.assemble(x, &qdd, [-s1, -s2], exit.motor(), phase, exit);
+        // The equations in closed form in each phase; the sine and cosine of the stand's pitch
+        // once, for them and the accelerometer.
+        let t: Instant = t.into();
+        let trig = super::kinematics::sin_cos(x[PHI_P]);
+        let values = exit.copied().unwrap_or_default();
+        let found = if phase == Phase::Exited {
+            self.exited_dynamics(x, inp, trig)
+                .map(|(qdd, [s1, s2, _])| (qdd, [s1, s2], values.motor()))
+        } else {
+            let motor = self.schedule.motor(t);
+            let eq = self.tube_equations(x, inp, motor, trig);
+            eq.solve(phase.frozen()).map(|qdd| {
+                let [s1, s2, _] = self.exited_forces(x, inp);
+                (qdd, [s1, s2], motor)
+            })
+        };
+        match found {
+            Some((qdd, [s1, s2], motor)) => {
+                self.assemble(x, &qdd, [-s1, -s2], motor, phase, values, trig)
             }
+            None => self.outputs_assembled(t, x, phase, inp, exit),
         }
-        self.outputs_assembled(t, x, phase, inp, exit)
     }
 
-    /// The outputs from the general assembly of the equations (the route before the exit;
-    /// after it the closed form above gives the same numbers, tests/physics.rs).
+    /// The outputs from the general assembly of the equations (the closed forms above give
+    /// the same numbers, tests/physics.rs).
     pub fn outputs_assembled(
         &self,
         t: impl Into<Instant>,
@@ -153,11 +168,14 @@ impl Model {
         } else {
             c.motor
         };
-        self.assemble(x, &qdd, [leg(0), leg(1)], motor, phase, exit)
+        let trig = super::kinematics::sin_cos(q[PHI_P]);
+        self.assemble(x, &qdd, [leg(0), leg(1)], motor, phase, exit, trig)
     }
 
-    /// The outputs from the state, its accelerations, the legs' reactions and the motor.
+    /// The outputs from the state, its accelerations, the legs' reactions and the motor
+    /// (`trig` the sine and cosine of φ_p).
     #[inline]
+    #[allow(clippy::too_many_arguments)] // the parts of an instant the outputs are made of
     fn assemble(
         &self,
         x: &State,
@@ -166,6 +184,7 @@ impl Model {
         motor: MotorState,
         phase: Phase,
         exit: ExitValues,
+        trig: (f64, f64),
     ) -> Outputs {
         let (q, qd) = split(x);
         let missile = if phase == Phase::Exited {
@@ -174,7 +193,7 @@ impl Model {
         } else {
             [q[X_R], qd[X_R], qdd[X_R]]
         };
-        let [sensor_along, sensor_across] = self.accelerometer(&q, &qd, qdd);
+        let [sensor_along, sensor_across] = self.accelerometer(&qd, qdd, trig);
         Outputs {
             stand_y: q[Y_P],
             stand_v: qd[Y_P],
@@ -209,10 +228,9 @@ impl Model {
 
     /// The virtual accelerometer's reading [eq:accelerometer]: the specific force at the sensor
     /// along the stand's x and up axes, less its value at rest, (0, g).
-    fn accelerometer(&self, q: &Vector4<f64>, qd: &Vector4<f64>, qdd: &Vector4<f64>) -> [f64; 2] {
+    fn accelerometer(&self, qd: &Vector4<f64>, qdd: &Vector4<f64>, (s, c): (f64, f64)) -> [f64; 2] {
         let p = &self.params;
         let (xi, eta) = (p.sensor_along, p.sensor_across);
-        let (s, c) = super::kinematics::sin_cos(q[PHI_P]);
         let (alpha, w2) = (qdd[PHI_P], qd[PHI_P] * qd[PHI_P]);
         let lift = qdd[Y_P] + p.g;
         [
