@@ -230,7 +230,7 @@ fn the_closed_form_on_the_tube_is_the_general_assembly() {
                 let general = model.equations(t, &x, phase, &inp);
                 let motor = model.schedule.motor(t);
                 let trig = (q[1].sin(), q[1].cos());
-                let fast = model.tube_equations(&x, &inp, motor, trig);
+                let (fast, _) = model.tube_equations(&x, &inp, motor, trig);
                 let (m, f) = (general.mass.amax(), general.force.amax());
                 for i in 0..4 {
                     for j in 0..4 {

@@ -271,7 +271,7 @@ impl Model {
         inp: &Inputs,
     ) -> Option<Accelerations> {
         let (motor, trig) = (self.schedule.motor(t), super::kinematics::sin_cos(x[PHI_P]));
-        let eq = self.tube_equations(x, inp, motor, trig);
+        let (eq, _) = self.tube_equations(x, inp, motor, trig);
         let frozen = phase.frozen();
         let qdd = eq.solve(frozen)?;
         let stop_reaction = if phase == Phase::Held {
@@ -286,14 +286,15 @@ impl Model {
     /// the entries of [eq:mass-matrix] and [eq:rhs] with the thrust of [eq:thrust-force], the
     /// assembly of `equations_of` for stand, sight and missile written out (ψ = θ₀ + φ_v, δ =
     /// ψ − φ_p; S₁, S₂, S₃ the element forces), with the motor's state `motor` at the time
-    /// and `(sp, cp)` the sine and cosine of φ_p. tests/physics.rs holds it to the assembly.
+    /// and `(sp, cp)` the sine and cosine of φ_p; and the element forces (for the outputs).
+    /// tests/physics.rs holds it to the assembly.
     pub fn tube_equations(
         &self,
         x: &State,
         inp: &Inputs,
         motor: MotorState,
         (sp, cp): (f64, f64),
-    ) -> Equations {
+    ) -> (Equations, [f64; 3]) {
         let p = &self.params;
         let (phi_v, x_r) = (x[PHI_V], x[X_R]);
         let (w, w_v, v_r) = (x[4 + PHI_P], x[4 + PHI_V], x[4 + X_R]);
@@ -324,7 +325,7 @@ impl Model {
             -s3 - m_r * g * x_r * cpsi + m_r * h * x_r * cd * ww - 2.0 * m_r * x_r * vw,
             motor.thrust - m_r * g * spsi + m_r * h * sd * ww + m_r * x_r * wv2,
         );
-        Equations { mass, force }
+        (Equations { mass, force }, [s1, s2, s3])
     }
 
     /// q̈ after the exit [eq:exited], in closed form: the assembly of `equations_of` for the

@@ -131,11 +131,8 @@ impl Model {
                 .map(|(qdd, [s1, s2, _])| (qdd, [s1, s2], values.motor()))
         } else {
             let motor = self.schedule.motor(t);
-            let eq = self.tube_equations(x, inp, motor, trig);
-            eq.solve(phase.frozen()).map(|qdd| {
-                let [s1, s2, _] = self.exited_forces(x, inp);
-                (qdd, [s1, s2], motor)
-            })
+            let (eq, [s1, s2, _]) = self.tube_equations(x, inp, motor, trig);
+            eq.solve(phase.frozen()).map(|qdd| (qdd, [s1, s2], motor))
         };
         match found {
             Some((qdd, [s1, s2], motor)) => {
