@@ -302,7 +302,7 @@ impl Model {
         let (sd, cd) = (spsi * cp - cpsi * sp, cpsi * cp + spsi * sp);
         let (m_r, h, g) = (motor.mass, p.sight_h, p.g);
         let (m_all, m_vr) = (p.stand_m + p.sight_m + m_r, p.sight_m + m_r);
-        let [s1, s2, s3] = self.exited_forces(x, inp);
+        let [s1, s2, s3] = self.element_forces(x, inp);
         let free = (1.0 - p.recoil) * motor.thrust;
         let (m12, m13, m14) = (-m_vr * h * sp, m_r * x_r * cpsi, m_r * spsi);
         let (m23, m24) = (m_r * h * x_r * sd, -m_r * h * cd);
@@ -352,7 +352,7 @@ impl Model {
         let p = &self.params;
         let w = x[4 + PHI_P];
         let (m_p, m_v, h) = (p.stand_m, p.sight_m, p.sight_h);
-        let [s1, s2, s3] = self.exited_forces(x, inp);
+        let [s1, s2, s3] = self.element_forces(x, inp);
         let f_y = -(m_p + m_v) * p.g + m_v * h * w * w * c - s1 - s2;
         let f_phi = m_v * p.g * h * s - p.legs_l1 * s1 + p.legs_l2 * s2 + s3;
         let (a, b, d) = (m_p + m_v, -m_v * h * s, p.stand_j + m_v * h * h);
@@ -369,9 +369,10 @@ impl Model {
         Some((qdd, [s1, s2, s3]))
     }
 
-    /// The element forces after the exit [eq:exited], positive in tension: S₁ and S₂ of the
-    /// front and rear legs, S₃ of the hinge (the elements of `configuration`, written out).
-    pub fn exited_forces(&self, x: &State, inp: &Inputs) -> [f64; 3] {
+    /// The element forces, positive in tension: S₁ and S₂ of the front and rear legs, S₃ of
+    /// the hinge (the elements of `configuration`, written out; the same in every phase, for
+    /// both closed forms).
+    pub fn element_forces(&self, x: &State, inp: &Inputs) -> [f64; 3] {
         let p = &self.params;
         let (y, phi, phi_v) = (x[Y_P], x[PHI_P], x[PHI_V]);
         let (v, w, w_v) = (x[4 + Y_P], x[4 + PHI_P], x[4 + PHI_V]);
