@@ -921,3 +921,70 @@ fn panics_and_non_finite_states_are_caught() {
     assert_eq!(reset(c), fmi2OK);
     free(c);
 }
+
+/// A Get of many references gives each value exactly as a Get of that reference alone, in
+/// any order and with repeats (the many-reference read takes them four at a time and makes
+/// each part of the point where a chunk first needs it; a Get of one goes one at a time).
+/// A reference that is no Float64 variable, anywhere in the list (inside a chunk of four, in
+/// the tail, past the table, past any power of two), is refused with its number.
+#[test]
+fn a_get_of_many_references_gives_what_each_alone_gives() {
+    use shorad_launch::fmu::variables::{Access, VARIABLES};
+    let reals: Vec<u32> = (0..VARIABLES.len() as u32)
+        .filter(|&i| !matches!(VARIABLES[i as usize].access, Access::Integer(_)))
+        .collect();
+    let integer = (0..VARIABLES.len() as u32)
+        .find(|&i| matches!(VARIABLES[i as usize].access, Access::Integer(_)))
+        .expect("an Int32 output");
+    let log = Log::new();
+    let (many, alone) = (ready(&log, Some(3.0)), ready(&log, Some(3.0)));
+    let mut seed = 7u64;
+    let mut next = move |n: usize| {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 33) as usize % n
+    };
+    let mut t = 0.0;
+    for k in 0..40 {
+        let h = [0.007, 0.0005, 0.031][k % 3];
+        assert_eq!(do_step(many, t, h), fmi2OK);
+        assert_eq!(do_step(alone, t, h), fmi2OK);
+        t += h;
+        // Every Float64 variable at least once, shuffled, then repeats, of a length that
+        // leaves a tail after the chunks of four half of the time.
+        let mut vrs = reals.clone();
+        for i in (1..vrs.len()).rev() {
+            vrs.swap(i, next(i + 1));
+        }
+        for _ in 0..(k % 7) {
+            vrs.push(reals[next(reals.len())]);
+        }
+        let mut got = vec![0.0; vrs.len()];
+        assert_eq!(get_real(many, &vrs, &mut got), fmi2OK);
+        for (vr, v) in vrs.iter().zip(&got) {
+            let mut one = [0.0];
+            assert_eq!(get_real(alone, &[*vr], &mut one), fmi2OK);
+            assert_eq!(
+                v.to_bits(),
+                one[0].to_bits(),
+                "value reference {vr} at t = {t}"
+            );
+        }
+    }
+    for bad in [integer, VARIABLES.len() as u32, 127, 128, 4096, u32::MAX] {
+        for at in [0, 3, 5, 9, 10] {
+            let mut vrs = reals[..11].to_vec();
+            vrs[at] = bad;
+            let mut got = vec![0.0; vrs.len()];
+            refused(
+                &log,
+                many,
+                get_real(many, &vrs, &mut got),
+                &[&format!("value reference {bad}")],
+            );
+        }
+    }
+    free(many);
+    free(alone);
+}

@@ -18,7 +18,7 @@ impl Launcher {
     pub(super) fn sim_mut(&mut self) -> Result<&mut Simulator, String> {
         self.point.clear();
         self.sim
-            .as_mut()
+            .as_deref_mut()
             .ok_or_else(|| "not initialized".to_string())
     }
 

@@ -25,7 +25,9 @@ pub const DEFAULT_TOLERANCE: f64 = 1e-6;
 pub struct Launcher {
     params: Params,
     inputs: Inputs,
-    sim: Option<Simulator>,
+    /// Boxed: most of an instance's size, and the instance is moved as it is made (each
+    /// move a copy of all of it).
+    sim: Option<Box<Simulator>>,
     /// The values of the current point, made in parts as Gets ask.
     point: reads::Point,
 }
@@ -204,7 +206,7 @@ impl fmi::Model for Launcher {
         let mut sim =
             Simulator::new(self.params, rtol, experiment.start).map_err(|e| e.to_string())?;
         sim.set_inputs(self.inputs);
-        self.sim = Some(sim);
+        self.sim = Some(Box::new(sim));
         self.point.clear();
         Ok(())
     }
@@ -306,7 +308,7 @@ impl fmi::Model for Launcher {
                 Ok(Self {
                     params: c.params,
                     inputs: c.inputs,
-                    sim: Some(sim),
+                    sim: Some(Box::new(sim)),
                     point: Default::default(),
                 })
             }
@@ -314,7 +316,7 @@ impl fmi::Model for Launcher {
     }
 
     fn time(&self) -> Option<f64> {
-        self.sim.as_ref().map(Simulator::time)
+        self.sim.as_deref().map(Simulator::time)
     }
 }
 

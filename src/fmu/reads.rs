@@ -36,6 +36,29 @@ static PART: [u8; COUNT] = {
     part
 };
 
+/// The value references a read's fast path indexes: the table's, rounded up to a power of
+/// two, so that a reference masked to `SPAN - 1` indexes [`PART_OF`] and the point's values
+/// with no bounds check, and four references lie inside the span exactly when their bitwise
+/// or does.
+const SPAN: usize = COUNT.next_power_of_two();
+
+/// A part no point ever makes: the mark of a reference that is not a Float64 variable.
+const NONE: u8 = 0x80;
+
+/// [`PART`] over the span, [`NONE`] for a reference of no Float64 part (an Int32 variable,
+/// or one past the table): "made" is then one test of the parts' bitwise or.
+static PART_OF: [u8; SPAN] = {
+    let mut part = [NONE; SPAN];
+    let mut i = 0;
+    while i < COUNT {
+        if PART[i] != 0 {
+            part[i] = PART[i];
+        }
+        i += 1;
+    }
+    part
+};
+
 /// How many variables belong to `part`.
 const fn count(part: u8) -> usize {
     let (mut n, mut i) = (0, 0);
@@ -113,8 +136,9 @@ static SUMMARY_SLOTS: [(usize, usize); count(SUMMARY)] = {
 pub(super) struct Point {
     /// The parts made (a mask of the constants above).
     made: u8,
-    /// Every Float64 value of the parts made, by value reference.
-    values: [f64; COUNT],
+    /// Every Float64 value of the parts made, by value reference (over the span the fast
+    /// read indexes; those past the table stay 0).
+    values: [f64; SPAN],
     /// The watched quantities' bounds over the solver's last step (kept across points: one
     /// step holds many).
     bounds: StepBounds,
@@ -124,7 +148,7 @@ impl Default for Point {
     fn default() -> Self {
         Self {
             made: 0,
-            values: [0.0; COUNT],
+            values: [0.0; SPAN],
             bounds: StepBounds::default(),
         }
     }
@@ -141,7 +165,31 @@ impl Launcher {
     /// The Float64 values of `vrs`, each checked to be a Float64 variable of the table on the
     /// way (one pass: a part not yet made is made where it is first needed).
     pub(super) fn read(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
-        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+        // Four at a time while all four lie inside the span and are Float64 variables: one
+        // test of the references' bitwise or, one of their parts' (the parts not yet made
+        // are made first); from a chunk that is not, one at a time (which explains a
+        // refusal).
+        let mut chunks = vrs.chunks_exact(4);
+        let mut outs = values.chunks_exact_mut(4);
+        let mut done = 0;
+        for (c, o) in (&mut chunks).zip(&mut outs) {
+            if (c[0] | c[1] | c[2] | c[3]) as usize >= SPAN {
+                break;
+            }
+            let i = [c[0], c[1], c[2], c[3]].map(|vr| vr as usize & (SPAN - 1));
+            let parts = PART_OF[i[0]] | PART_OF[i[1]] | PART_OF[i[2]] | PART_OF[i[3]];
+            if parts & !self.point.made != 0 {
+                if parts & NONE != 0 {
+                    break;
+                }
+                self.make(parts)?;
+            }
+            for (out, i) in o.iter_mut().zip(i) {
+                *out = self.point.values[i];
+            }
+            done += 4;
+        }
+        for (vr, out) in vrs[done..].iter().zip(values[done..].iter_mut()) {
             let i = *vr as usize;
             *out = match PART.get(i) {
                 Some(&part) if self.point.made & part != 0 => self.point.values[i],
