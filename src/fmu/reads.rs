@@ -1,6 +1,6 @@
 //! The values of one communication point, made in parts, each part only when a Get asks for
-//! one of its variables and at most once a point: the state (interpolated on the last step's
-//! dense output), the outputs (one evaluation of the model there) and the summary outputs
+//! one of its variables and at most once a point: the state (on the last step's polynomials,
+//! made once a step), the outputs (one evaluation of the model there) and the summary outputs
 //! (brought up to the point). A Get of many variables finds the parts it needs, makes those
 //! not yet made, and copies each value from one flat table by value reference.
 
@@ -8,7 +8,7 @@ use super::variables::{Access, STATE_OF, VARIABLES};
 use super::Launcher;
 use crate::model::{Inputs, State};
 use crate::simulation::watch::Summary;
-use crate::simulation::{Simulator, StepBounds};
+use crate::simulation::{Simulator, StepBounds, StepStates};
 
 /// The part of a point's values a Float64 variable belongs to (a bit of a mask).
 const SETUP: u8 = 1;
@@ -142,6 +142,8 @@ pub(super) struct Point {
     /// The watched quantities' bounds over the solver's last step (kept across points: one
     /// step holds many).
     bounds: StepBounds,
+    /// The state's polynomials over the solver's last step (kept alike).
+    states: StepStates,
 }
 
 impl Default for Point {
@@ -150,6 +152,7 @@ impl Default for Point {
             made: 0,
             values: [0.0; SPAN],
             bounds: StepBounds::default(),
+            states: StepStates::default(),
         }
     }
 }
@@ -265,7 +268,7 @@ fn make_from(sim: &Simulator, inputs: &Inputs, point: &mut Point, missing: u8) {
         let x = if point.made & STATE != 0 {
             State::from_fn(|i, _| point.values[STATE_VR[i]])
         } else {
-            let x = sim.state();
+            let x = sim.state_on(&mut point.states);
             for (i, vr) in STATE_VR.iter().enumerate() {
                 point.values[*vr] = x[i];
             }
