@@ -924,9 +924,12 @@ fn panics_and_non_finite_states_are_caught() {
 
 /// A Get of many references gives each value exactly as a Get of that reference alone, in
 /// any order and with repeats (the many-reference read takes them four at a time and makes
-/// each part of the point where a chunk first needs it; a Get of one goes one at a time).
+/// each part of the point where a chunk first needs it; a Get of one goes one at a time), and
+/// so does a Get of references read before (from the read's plan: two lists read first at
+/// every point, then two others, one of them differing from a planned list in one place).
 /// A reference that is no Float64 variable, anywhere in the list (inside a chunk of four, in
-/// the tail, past the table, past any power of two), is refused with its number.
+/// the tail, past the table, past any power of two), is refused with its number, also just
+/// after a read of a list of the same length.
 #[test]
 fn a_get_of_many_references_gives_what_each_alone_gives() {
     use shorad_launch::fmu::variables::{Access, VARIABLES};
@@ -960,23 +963,39 @@ fn a_get_of_many_references_gives_what_each_alone_gives() {
         for _ in 0..(k % 7) {
             vrs.push(reals[next(reals.len())]);
         }
-        let mut got = vec![0.0; vrs.len()];
-        assert_eq!(get_real(many, &vrs, &mut got), fmi2OK);
-        for (vr, v) in vrs.iter().zip(&got) {
+        let mut one_by_one = std::collections::HashMap::new();
+        for vr in &reals {
             let mut one = [0.0];
             assert_eq!(get_real(alone, &[*vr], &mut one), fmi2OK);
-            assert_eq!(
-                v.to_bits(),
-                one[0].to_bits(),
-                "value reference {vr} at t = {t}"
-            );
+            one_by_one.insert(*vr, one[0].to_bits());
+        }
+        let backwards: Vec<u32> = reals.iter().rev().copied().collect();
+        let evens: Vec<u32> = reals.iter().step_by(2).copied().collect();
+        let mut near = backwards.clone();
+        let (place, other) = (k % near.len(), reals[next(reals.len())]);
+        near[place] = other;
+        // The first two from the plans of the last point's last two reads (made at this
+        // new point by the plan's parts), the next four not: each makes a plan.
+        let lists = [&evens, &backwards, &vrs, &near, &evens, &backwards];
+        for (j, list) in lists.iter().enumerate() {
+            let mut got = vec![0.0; list.len()];
+            assert_eq!(get_real(many, list, &mut got), fmi2OK);
+            for (vr, v) in list.iter().zip(&got) {
+                assert_eq!(
+                    v.to_bits(),
+                    one_by_one[vr],
+                    "value reference {vr}, list {j}, t = {t}"
+                );
+            }
         }
     }
     for bad in [integer, VARIABLES.len() as u32, 127, 128, 4096, u32::MAX] {
         for at in [0, 3, 5, 9, 10] {
+            // Just after a read of the good list of the same length (which makes a plan).
             let mut vrs = reals[..11].to_vec();
-            vrs[at] = bad;
             let mut got = vec![0.0; vrs.len()];
+            assert_eq!(get_real(many, &vrs, &mut got), fmi2OK);
+            vrs[at] = bad;
             refused(
                 &log,
                 many,

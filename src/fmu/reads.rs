@@ -2,7 +2,9 @@
 //! one of its variables and at most once a point: the state (on the last step's polynomials,
 //! made once a step), the outputs (one evaluation of the model there) and the summary outputs
 //! (brought up to the point). A Get of many variables finds the parts it needs, makes those
-//! not yet made, and copies each value from one flat table by value reference.
+//! not yet made, and copies each value from one flat table by value reference; a Get of the
+//! same references as one of the last two (a master's call at every point) skips the checks
+//! (its plan).
 
 use super::variables::{Access, STATE_OF, VARIABLES};
 use super::Launcher;
@@ -131,6 +133,33 @@ static SUMMARY_SLOTS: [(usize, usize); count(SUMMARY)] = {
     slots
 };
 
+/// The most references a read plan holds (a read of more is checked each time).
+const PLAN_MAX: usize = 128;
+
+/// The references of a read that passed the checks (each a Float64 variable of the table),
+/// and the parts they need: a read of the same references again (what a master does at
+/// every communication point) copies their values with no check but the comparison of the
+/// references.
+#[derive(Clone, Debug)]
+struct Plan {
+    len: usize,
+    vrs: [u32; PLAN_MAX],
+    parts: u8,
+}
+
+impl Plan {
+    const NONE: Plan = Plan {
+        len: 0,
+        vrs: [0; PLAN_MAX],
+        parts: 0,
+    };
+
+    /// Whether this plan is for the references `vrs` (none is for fewer than two).
+    fn is_for(&self, vrs: &[u32]) -> bool {
+        self.len >= 2 && vrs == &self.vrs[..self.len]
+    }
+}
+
 /// What was made for the current point.
 #[derive(Clone, Debug)]
 pub(super) struct Point {
@@ -144,6 +173,9 @@ pub(super) struct Point {
     bounds: StepBounds,
     /// The state's polynomials over the solver's last step (kept alike).
     states: StepStates,
+    /// The plans of the last two reads of different references, the newer first (kept
+    /// across points and instances' states: the table they were checked against is fixed).
+    plans: [Plan; 2],
 }
 
 impl Default for Point {
@@ -153,6 +185,7 @@ impl Default for Point {
             values: [0.0; SPAN],
             bounds: StepBounds::default(),
             states: StepStates::default(),
+            plans: [Plan::NONE, Plan::NONE],
         }
     }
 }
@@ -168,6 +201,31 @@ impl Launcher {
     /// The Float64 values of `vrs`, each checked to be a Float64 variable of the table on the
     /// way (one pass: a part not yet made is made where it is first needed).
     pub(super) fn read(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
+        if let Some(k) = self.point.plans.iter().position(|p| p.is_for(vrs)) {
+            let parts = self.point.plans[k].parts;
+            self.make(parts)?;
+            for (out, vr) in values.iter_mut().zip(vrs) {
+                *out = self.point.values[*vr as usize & (SPAN - 1)];
+            }
+            return Ok(());
+        }
+        self.read_checked(vrs, values)?;
+        if (2..=PLAN_MAX).contains(&vrs.len()) {
+            let mut plan = Plan {
+                len: vrs.len(),
+                vrs: [0; PLAN_MAX],
+                parts: 0,
+            };
+            plan.vrs[..vrs.len()].copy_from_slice(vrs);
+            plan.parts = vrs.iter().fold(0, |m, vr| m | PART[*vr as usize]);
+            self.point.plans.swap(0, 1);
+            self.point.plans[0] = plan;
+        }
+        Ok(())
+    }
+
+    /// [`Launcher::read`] with each reference checked (the first read of these references).
+    fn read_checked(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
         // Four at a time while all four lie inside the span and are Float64 variables: one
         // test of the references' bitwise or, one of their parts' (the parts not yet made
         // are made first); from a chunk that is not, one at a time (which explains a
