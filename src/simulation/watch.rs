@@ -282,7 +282,10 @@ impl Quantities {
 pub struct StepBounds {
     /// The step and the inputs they were made for: (start, end, accepted steps so far).
     key: Option<(f64, f64, u64, Inputs)>,
+    /// The Bernstein bounds (lower, upper), made by the classification only for the
+    /// quantities the coarse bounds (Σ |c_j| of each polynomial) leave open.
     pub abs: [(f64, f64); WATCHED],
+    coarse: [f64; WATCHED],
     /// Each quantity along the step, and the roots reads have located on it.
     pub along: [Along; WATCHED],
     roots: [Roots; WATCHED],
@@ -319,7 +322,7 @@ impl StepBounds {
         let mut y = Components::new(dense);
         for (k, w) in f.iter().enumerate() {
             let f = w.along(&mut y);
-            self.abs[k] = f.poly.bounds();
+            self.coarse[k] = f.poly.coarse_bound();
             self.along[k] = f;
         }
         self.key = Some(key);
@@ -340,11 +343,19 @@ impl StepBounds {
     fn classify_for(&mut self, start: &Summary, peaks: [f64; WATCHED]) {
         (self.above, self.above_if, self.open) = Default::default();
         for (k, r) in start.records.iter().enumerate() {
-            let (lo, hi) = self.abs[k];
             let band = SETTLING_SHARE * r.peak.abs();
+            // The coarse bound first: it settles most quantities (below 0.99 of the peak,
+            // and for one that settles inside the band), as the Bernstein one would.
+            let c = self.coarse[k];
+            let settles = Watched::ALL[k].settles();
+            if (!settles && c <= 0.99 * r.peak) || (settles && c * (1.0 + MARGIN) < band) {
+                continue;
+            }
+            self.abs[k] = self.along[k].poly.bounds();
+            let (lo, hi) = self.abs[k];
             if hi.is_nan() || hi > 0.99 * r.peak {
                 self.open.insert(k);
-            } else if !Watched::ALL[k].settles() || hi * (1.0 + MARGIN) < band {
+            } else if !settles || hi * (1.0 + MARGIN) < band {
             } else if lo >= band * (1.0 + MARGIN) {
                 self.above.insert(k);
             } else {
@@ -361,6 +372,7 @@ impl Default for StepBounds {
         Self {
             key: None,
             abs: [(0.0, 0.0); WATCHED],
+            coarse: [0.0; WATCHED],
             along: [Along::constant(0.0, 0.0); WATCHED],
             roots: [Roots::default(); WATCHED],
             above: Quantities::default(),
