@@ -298,40 +298,6 @@ fn components_along_a_step_are_the_dense_output() {
     println!("largest difference of a component from the dense output: {worst:.1e}");
 }
 
-/// The step's polynomials (`Tsit5::step_polynomial`, every component at once, for reads at
-/// many points of one step) are the dense output (`interpolate`, the weights form) to
-/// rounding and x = sin t to the method's accuracy; at the step's end they are its values;
-/// before the first step they are the start, at any time.
-#[test]
-fn the_step_polynomial_is_the_dense_output() {
-    let y0 = V2::new(0.0, 1.0);
-    let mut s = Tsit5::new(tol(1e-8), 0.0, y0);
-    s.restart(&Oscillator, 0.0, y0);
-    for t in [-1.0, 0.0, 0.5, 1e3] {
-        assert_eq!(
-            s.step_polynomial().value(t),
-            y0,
-            "no step yet: the start at {t}"
-        );
-    }
-    let mut worst = 0.0f64;
-    for _ in 0..40 {
-        s.step(&Oscillator, f64::INFINITY).unwrap();
-        let (t0, t1) = s.last_step();
-        let p = s.step_polynomial();
-        assert!((p.value(t1) - s.y()).amax() <= 1e-15, "at the end {t1}");
-        for i in 0..=20 {
-            let t = t0 + (t1 - t0) * i as f64 / 20.0;
-            let (v, w) = (p.value(t), s.interpolate(t));
-            worst = worst.max((v - w).amax());
-            assert!((v - w).amax() <= 1e-14, "at {t}: {v} vs {w}");
-            let exact = V2::new(t.sin(), t.cos());
-            assert!((v - exact).amax() <= 1e-7, "at {t}: {v} vs {exact}");
-        }
-    }
-    println!("largest difference of the step polynomial from the dense output: {worst:.1e}");
-}
-
 /// y' = 1e-6 cos t on top of 1e3: y = 1e3 + 1e-6 sin t.
 struct Drift;
 impl OdeSystem<2> for Drift {

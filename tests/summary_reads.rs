@@ -3,34 +3,21 @@
 //! polynomials (`Simulator::summary_figures_with`) gives the records of the pass over the dense
 //! output through the state (`Simulator::summary`) to rounding: peaks to 1e-12 of their size,
 //! their times and the settling times to 1e-9 s, at every point of launches in several
-//! parameter corners and under ground inputs. Likewise the state read on the step's
-//! polynomials (`Simulator::state_on`) is the state (`Simulator::state`, the dense output's
-//! weights form) to rounding (1e-14 of its size and of the component's scale), at every
-//! point.
+//! parameter corners and under ground inputs.
 
-use shorad_launch::model::{Inputs, Params, STATE_SCALES};
+use shorad_launch::model::{Inputs, Params};
 use shorad_launch::simulation::watch::{Summary, Watched, WATCHED};
-use shorad_launch::simulation::{Simulator, StepBounds, StepStates};
+use shorad_launch::simulation::{Simulator, StepBounds};
 use shorad_launch::solver::extrema::Figure;
 
 fn compare(params: Params, inputs: Inputs, rtol: f64) -> usize {
     let mut sim = Simulator::new(params, rtol, 0.0).expect("a valid launcher");
     sim.set_inputs(inputs);
     let mut bounds = StepBounds::default();
-    let mut states = StepStates::default();
     let (mut points, mut worst) = (0, 0.0f64);
     for k in 1..=3000 {
         let t = k as f64 * 1e-3;
         sim.advance_to(t).expect("the launch integrates");
-        let (x, on) = (sim.state(), sim.state_on(&mut states));
-        for i in 0..x.len() {
-            assert!(
-                (x[i] - on[i]).abs() <= 1e-14 * (x[i].abs() + STATE_SCALES[i]),
-                "t = {t}, state {i}: {} on the polynomials vs {}",
-                on[i],
-                x[i]
-            );
-        }
         let exact = sim.summary();
         let mut fast = [0.0; 3 * WATCHED];
         sim.summary_figures_with(&mut bounds, &mut fast);

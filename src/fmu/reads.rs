@@ -1,6 +1,6 @@
 //! The values of one communication point, made in parts, each part only when a Get asks for
-//! one of its variables and at most once a point: the state (on the last step's polynomials,
-//! made once a step), the outputs (one evaluation of the model there) and the summary outputs
+//! one of its variables and at most once a point: the state (interpolated on the last step's
+//! dense output), the outputs (one evaluation of the model there) and the summary outputs
 //! (brought up to the point). A Get of many variables finds the parts it needs, makes those
 //! not yet made, and copies each value from one flat table by value reference; a Get of the
 //! same references as one of the last two (a master's call at every point) skips the checks
@@ -10,7 +10,7 @@ use super::variables::{Access, STATE_OF, VARIABLES};
 use super::Launcher;
 use crate::model::{Inputs, State};
 use crate::simulation::watch::Summary;
-use crate::simulation::{Simulator, StepBounds, StepStates};
+use crate::simulation::{Simulator, StepBounds};
 
 /// The part of a point's values a Float64 variable belongs to (a bit of a mask).
 const SETUP: u8 = 1;
@@ -171,8 +171,6 @@ pub(super) struct Point {
     /// The watched quantities' bounds over the solver's last step (kept across points: one
     /// step holds many).
     bounds: StepBounds,
-    /// The state's polynomials over the solver's last step (kept alike).
-    states: StepStates,
     /// The plans of the last two reads of different references, the newer first (kept
     /// across points and instances' states: the table they were checked against is fixed).
     plans: [Plan; 2],
@@ -184,7 +182,6 @@ impl Default for Point {
             made: 0,
             values: [0.0; SPAN],
             bounds: StepBounds::default(),
-            states: StepStates::default(),
             plans: [Plan::NONE, Plan::NONE],
         }
     }
@@ -326,7 +323,7 @@ fn make_from(sim: &Simulator, inputs: &Inputs, point: &mut Point, missing: u8) {
         let x = if point.made & STATE != 0 {
             State::from_fn(|i, _| point.values[STATE_VR[i]])
         } else {
-            let x = sim.state_on(&mut point.states);
+            let x = sim.state();
             for (i, vr) in STATE_VR.iter().enumerate() {
                 point.values[*vr] = x[i];
             }

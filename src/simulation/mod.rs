@@ -16,9 +16,7 @@ use crate::model::{
     Transition, STATES,
 };
 use crate::solver::extrema::Point;
-use crate::solver::{
-    Direction, EventFunctions, OdeSystem, SolverError, Stats, StepPolynomial, Tolerances, Tsit5,
-};
+use crate::solver::{Direction, EventFunctions, OdeSystem, SolverError, Stats, Tolerances, Tsit5};
 pub use watch::StepBounds;
 use watch::{functionals, Functionals, Summary, WATCHED};
 
@@ -70,24 +68,6 @@ impl EventFunctions<STATES, EVENTS> for Segment<'_> {
     }
     fn directions(&self) -> [Direction; EVENTS] {
         [Direction::Falling; EVENTS]
-    }
-}
-
-/// The polynomials of the step a [`Simulator`] stood in, kept by whoever reads the state at
-/// many points of one step ([`Simulator::state_on`]), with the step they are of: (start,
-/// end, accepted steps so far).
-#[derive(Clone, Copy, Debug)]
-pub struct StepStates {
-    key: Option<(f64, f64, u64)>,
-    poly: StepPolynomial<STATES>,
-}
-
-impl Default for StepStates {
-    fn default() -> Self {
-        Self {
-            key: None,
-            poly: Tsit5::new(Tolerances::relative(1e-6), 0.0, State::zeros()).step_polynomial(),
-        }
     }
 }
 
@@ -250,23 +230,6 @@ impl Simulator {
         } else {
             self.x
         }
-    }
-
-    /// The state now, as [`Simulator::state`] gives it to rounding: inside a step from the
-    /// step's polynomials, made once a step in `cache` (for reads at many points of a step).
-    pub fn state_on(&self, cache: &mut StepStates) -> State {
-        if !self.x_lazy {
-            return self.x;
-        }
-        let (t0, t1) = self.solver.last_step();
-        let key = (t0, t1, self.solver.stats().accepted);
-        if cache.key != Some(key) {
-            *cache = StepStates {
-                key: Some(key),
-                poly: self.solver.step_polynomial(),
-            };
-        }
-        cache.poly.value(self.t)
     }
 
     /// The state at `t`, inside the step the solver kept when it stepped on from it (or

@@ -9,7 +9,7 @@ use std::ops::{Add, Mul, Sub};
 use nalgebra::SVector;
 
 use super::extrema::Along;
-use super::polynomial::{Poly, TERMS};
+use super::polynomial::Poly;
 use super::{OdeSystem, SolverError, Stats, Tolerances, MAX_REJECTIONS};
 
 /// One trial step: the new state, the stages k2..k7, and the error estimate.
@@ -97,26 +97,6 @@ where
 #[allow(clippy::eq_op)] // the point: NaN for inf and NaN, 0 for every finite number
 fn all_finite<const N: usize>(a: &SVector<f64, N>, b: &SVector<f64, N>) -> bool {
     ((a - a) + (b - b)).sum() == 0.0
-}
-
-/// A step's dense output as polynomials in s = (t − t0)/h, one a component
-/// ([`Tsit5::step_polynomial`]).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct StepPolynomial<const N: usize> {
-    pub t0: f64,
-    pub h: f64,
-    coef: [SVector<f64, N>; TERMS],
-}
-
-impl<const N: usize> StepPolynomial<N> {
-    /// The state at `t`, by Horner's rule in every component (as [`Poly::value`]).
-    pub fn value(&self, t: f64) -> SVector<f64, N> {
-        let s = (t - self.t0) / self.h;
-        self.coef
-            .iter()
-            .rev()
-            .fold(SVector::zeros(), |acc, c| acc * s + c)
-    }
 }
 
 /// The dense output of a step from `t_prev` of length `h_prev` (none if 0) at `t`.
@@ -577,40 +557,6 @@ impl<const N: usize> Tsit5<N> {
     /// The dense-output solution at `t` within the last accepted step.
     pub fn interpolate(&self, t: f64) -> SVector<f64, N> {
         interpolate_on(self.t_prev, self.h_prev, &self.dense[self.cur & 1], t)
-    }
-
-    /// The last step's dense output as one polynomial a component (those of
-    /// [`Dense::component`], made for every component at once): for many points inside one
-    /// step, each then a Horner pass where [`Tsit5::interpolate`] weighs the seven stages.
-    pub fn step_polynomial(&self) -> StepPolynomial<N> {
-        let d = &self.dense[self.cur & 1];
-        if self.h_prev == 0.0 {
-            let mut coef = [SVector::zeros(); TERMS];
-            coef[0] = d[0];
-            return StepPolynomial {
-                t0: self.t,
-                h: 1.0,
-                coef,
-            };
-        }
-        let weights: &[Poly; 7] = &WEIGHTS;
-        let (mut c, mut delta) = (SVector::zeros(), SVector::<f64, N>::zeros());
-        for ((w, b), di) in weights.iter().zip(&STEP_WEIGHTS).zip(&d[1..]) {
-            c += w.0[4] * di;
-            delta += *b * di;
-        }
-        let (y0, s0, s1) = (d[0], d[1], d[7]);
-        StepPolynomial {
-            t0: self.t_prev,
-            h: self.h_prev,
-            coef: [
-                y0,
-                s0,
-                3.0 * delta - 2.0 * s0 - s1 + c,
-                s0 + s1 - 2.0 * delta - 2.0 * c,
-                c,
-            ],
-        }
     }
 
     /// Asks the next accepted step to keep the dense output of the last one.
