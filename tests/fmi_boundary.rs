@@ -926,7 +926,8 @@ fn panics_and_non_finite_states_are_caught() {
 /// any order and with repeats (the many-reference read takes them four at a time and makes
 /// each part of the point where a chunk first needs it; a Get of one goes one at a time), and
 /// so does a Get of references read before (from the read's plan: two lists read first at
-/// every point, then two others, one of them differing from a planned list in one place).
+/// every point, after a ground input is set, then two others, one of them differing from a
+/// planned list in one place).
 /// A reference that is no Float64 variable, anywhere in the list (inside a chunk of four, in
 /// the tail, past the table, past any power of two), is refused with its number, also just
 /// after a read of a list of the same length.
@@ -963,6 +964,12 @@ fn a_get_of_many_references_gives_what_each_alone_gives() {
         for _ in 0..(k % 7) {
             vrs.push(reals[next(reals.len())]);
         }
+        // A ground input set at most points (the parameters' and inputs' part of the
+        // point, made again by the plans).
+        let y1 = [vr("ground.y1")];
+        let ground = [1e-4 * (k % 5) as f64];
+        assert_eq!(set_real(many, &y1, &ground), fmi2OK);
+        assert_eq!(set_real(alone, &y1, &ground), fmi2OK);
         let mut one_by_one = std::collections::HashMap::new();
         for vr in &reals {
             let mut one = [0.0];
