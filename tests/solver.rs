@@ -263,9 +263,11 @@ fn the_kept_step_interpolates_the_step_before_the_last() {
     assert!(s.interpolate_kept(t1).is_some(), "kept until asked again");
 }
 
-/// A component of the state along a step (`Dense::component`, the dense output in Hermite
-/// form) is the dense output (`interpolate`, its weights form) to rounding, and x = sin t to
-/// the method's accuracy, across the step; its ends are the step's values.
+/// A component of the state along a step (`Dense::component`, the dense output's polynomial
+/// of that component) is the dense output (`interpolate`, every component at once) to
+/// rounding, and x = sin t to the method's accuracy, across the step; its ends are the step's
+/// values. (The coefficients against the paper's weights form: the unit tests of
+/// src/solver/tsit5.rs.)
 #[test]
 fn components_along_a_step_are_the_dense_output() {
     use shorad_launch::solver::extrema::Dense;
@@ -307,10 +309,11 @@ impl OdeSystem<2> for Drift {
 }
 
 /// A component whose change over a step is tiny against its value keeps its slope to the
-/// stages' precision, not to an ulp of the value: along each step its slope is the dense
-/// output's rate in the weights form (`interpolate_jet`) to 1e-9 of the rate's amplitude 1e-6
-/// (an increment taken as the difference of the ends' values, 1e3 each, is off by 2e-8 of
-/// it with these steps of about 0.3 s).
+/// stages' precision, not to an ulp of the value: at both ends of each step its slope is the
+/// equations' exact rate 1e-6 cos t (the first and the last stage), and along the step the
+/// dense output's rate (`interpolate_jet`), to 1e-9 of the rate's amplitude 1e-6 (an
+/// increment taken as the difference of the ends' values, 1e3 each, is off by 2e-8 of it
+/// with these steps of about 0.3 s).
 #[test]
 fn component_slopes_keep_the_precision_of_the_stages() {
     use shorad_launch::solver::extrema::Dense;
@@ -322,6 +325,18 @@ fn component_slopes_keep_the_precision_of_the_stages() {
         s.step(&Drift, f64::INFINITY).unwrap();
         let (t0, t1) = s.last_step();
         let a = s.component(0);
+        // At the ends the slope is the equations' rate there (the first and the last stage:
+        // the rate does not depend on y, so these are the exact 1e-6 cos t).
+        for t in [t0, t1] {
+            let error = (a.slope(t) - 1e-6 * t.cos()).abs() / 1e-6;
+            worst = worst.max(error);
+            assert!(
+                error <= 1e-9,
+                "slope at the end {t}: {} vs {}",
+                a.slope(t),
+                1e-6 * t.cos()
+            );
+        }
         for i in 0..=10 {
             let t = t0 + (t1 - t0) * i as f64 / 10.0;
             let rate = s.interpolate_jet(t)[1][0];

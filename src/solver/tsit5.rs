@@ -4,17 +4,17 @@
 //! Nørsett, Wanner, Solving ODEs I, II.4). No heap allocation.
 #![allow(clippy::excessive_precision)] // the coefficients as published
 
-use std::ops::{Add, Mul, Sub};
-
 use nalgebra::SVector;
 
 use super::extrema::Along;
-use super::polynomial::Poly;
+use super::polynomial::{Poly, TERMS};
 use super::{OdeSystem, SolverError, Stats, Tolerances, MAX_REJECTIONS};
 
 /// One trial step: the new state, the stages k2..k7, and the error estimate.
 struct Trial<const N: usize> {
     y_new: SVector<f64, N>,
+    /// y_new − y as the stages give it, h Σ bᵢ kᵢ.
+    delta: SVector<f64, N>,
     k: [SVector<f64, N>; 6],
     e: SVector<f64, N>,
 }
@@ -69,28 +69,6 @@ const E5: f64 = -0.582357165452555;
 const E6: f64 = 0.458082105929187;
 const E7: f64 = -1.0 / 66.0;
 
-// The dense-output weights b_i(θ), as in the paper: y(t + θh) = y + h Σ b_i(θ) k_i. Generic
-// over the number type, so that the same lines give the weights' derivatives (with `Jet`).
-fn dense_weights<T>(s: T) -> [T; 7]
-where
-    T: Copy + Mul<Output = T> + Sub<f64, Output = T> + Add<f64, Output = T> + Sub<T, Output = T>,
-    f64: Mul<T, Output = T>,
-{
-    let s2 = s * s;
-    [
-        -1.0530884977290216
-            * s
-            * (s - 1.3299890189751412)
-            * (s2 - 1.4364028541716351 * s + 0.7139816917074209),
-        0.1017 * s2 * (s2 - 2.1966568338249754 * s + 1.2949852507374631),
-        2.490627285651252793 * s2 * (s2 - 2.38535645472061657 * s + 1.57803468208092486),
-        -16.54810288924490272 * s2 * (s - 1.21712927295533244) * (s - 0.61620406037800089),
-        47.37952196281928122 * s2 * (s - 1.203071208372362603) * (s - 0.658047292653547382),
-        -34.87065786149660974 * s2 * (s - 1.2) * (s - 2.0 / 3.0),
-        2.5 * s2 * (s - 1.0) * (s - 0.6),
-    ]
-}
-
 /// Whether every component of `a` and `b` is a finite number: v − v is 0 for a finite v and
 /// NaN otherwise, so the sum of them all is 0 exactly when all are (a few vector operations,
 /// where a test of each takes a compare and a branch).
@@ -99,63 +77,60 @@ fn all_finite<const N: usize>(a: &SVector<f64, N>, b: &SVector<f64, N>) -> bool 
     ((a - a) + (b - b)).sum() == 0.0
 }
 
-/// The dense output of a step from `t_prev` of length `h_prev` (none if 0) at `t`.
+/// A step's dense output: the monomial coefficients in s = (t − t_prev)/h_prev of every
+/// component (y at the start, then those of s, s², s³, s⁴).
+type Coefficients<const N: usize> = [SVector<f64, N>; TERMS];
+
+/// The dense output of a step from `t_prev` of length `h_prev` (none if 0) at `t`, by
+/// Horner's rule (as [`Poly::value`], component by component).
 fn interpolate_on<const N: usize>(
     t_prev: f64,
     h_prev: f64,
-    d: &[SVector<f64, N>; 8],
+    d: &Coefficients<N>,
     t: f64,
 ) -> SVector<f64, N> {
     if h_prev == 0.0 {
         return d[0];
     }
-    let b = dense_weights((t - t_prev) / h_prev);
-    d[0] + b[0] * d[1]
-        + b[1] * d[2]
-        + b[2] * d[3]
-        + b[3] * d[4]
-        + b[4] * d[5]
-        + b[5] * d[6]
-        + b[6] * d[7]
+    let s = (t - t_prev) / h_prev;
+    d.iter().rev().fold(SVector::zeros(), |acc, c| acc * s + c)
 }
 
-/// A number with its first two derivatives (v, v', v''), for the weights' derivatives.
-#[derive(Clone, Copy, Debug)]
-struct Jet(f64, f64, f64);
+/// The leading (s⁴) coefficients of the dense-output weights wᵢ(s) ([`dense_weights`]:
+/// each weight's factor, its other factors monic).
+const LEADING: [f64; 7] = [
+    -1.0530884977290216,
+    0.1017,
+    2.490627285651252793,
+    -16.54810288924490272,
+    47.37952196281928122,
+    -34.87065786149660974,
+    2.5,
+];
 
-impl Mul for Jet {
-    type Output = Jet;
-    fn mul(self, o: Jet) -> Jet {
-        Jet(
-            self.0 * o.0,
-            self.1 * o.0 + self.0 * o.1,
-            self.2 * o.0 + 2.0 * self.1 * o.1 + self.0 * o.2,
-        )
-    }
-}
-impl Mul<Jet> for f64 {
-    type Output = Jet;
-    fn mul(self, o: Jet) -> Jet {
-        Jet(self * o.0, self * o.1, self * o.2)
-    }
-}
-impl Sub for Jet {
-    type Output = Jet;
-    fn sub(self, o: Jet) -> Jet {
-        Jet(self.0 - o.0, self.1 - o.1, self.2 - o.2)
-    }
-}
-impl Sub<f64> for Jet {
-    type Output = Jet;
-    fn sub(self, c: f64) -> Jet {
-        Jet(self.0 - c, self.1, self.2)
-    }
-}
-impl Add<f64> for Jet {
-    type Output = Jet;
-    fn add(self, c: f64) -> Jet {
-        Jet(self.0 + c, self.1, self.2)
-    }
+/// The coefficients of the dense output of a step of size h from y with stages k_1..k_7
+/// (k_7 the rate at its end) and increment δ = h Σ bᵢ kᵢ: y(s) = y + h Σᵢ kᵢ wᵢ(s), a quartic
+/// that takes y and h y' of the step's ends there (wᵢ(1) = bᵢ, and wᵢ'(0), wᵢ'(1) pick the
+/// first and the last stage). In Hermite form: the cubic through the ends' values and
+/// slopes plus c s²(1 − s)², c = h Σᵢ kᵢ wᵢ₄ its leading coefficient; δ from the stages (as
+/// precise as they are, where y_end − y would carry an ulp of y into every slope). The same
+/// polynomial as the weights form to rounding (tests in this file and tests/solver.rs).
+fn coefficients<const N: usize>(
+    y: &SVector<f64, N>,
+    h: f64,
+    k: [&SVector<f64, N>; 7],
+    delta: &SVector<f64, N>,
+) -> Coefficients<N> {
+    let [l1, l2, l3, l4, l5, l6, l7] = LEADING;
+    let c = h * (l1 * k[0] + l2 * k[1] + l3 * k[2] + l4 * k[3] + l5 * k[4] + l6 * k[5] + l7 * k[6]);
+    let (s0, s1, delta) = (h * k[0], h * k[6], *delta);
+    [
+        *y,
+        s0,
+        3.0 * delta - 2.0 * s0 - s1 + c,
+        s0 + s1 - 2.0 * delta - 2.0 * c,
+        c,
+    ]
 }
 
 // PI controller (Hairer's defaults).
@@ -179,7 +154,7 @@ pub struct Tsit5<const N: usize> {
     start_finite: bool,
     /// Proposed size of the next step.
     h: f64,
-    /// Start and length of the last accepted step, and its dense output: y and h k_1..h k_7.
+    /// Start and length of the last accepted step (its dense output in `dense`).
     t_prev: f64,
     h_prev: f64,
     /// The step size the last step was computed with (h_prev is its end minus its start,
@@ -188,7 +163,7 @@ pub struct Tsit5<const N: usize> {
     /// The end of the last accepted step (its start after a restart).
     t_end: f64,
     /// Two buffers: `cur` holds the last step's; the other the step before (when kept).
-    dense: [[SVector<f64, N>; 8]; 2],
+    dense: [Coefficients<N>; 2],
     cur: usize,
     /// The controller's memory, and its logarithm (kept with it: one logarithm a step).
     err_old: f64,
@@ -299,8 +274,8 @@ impl<const N: usize> Tsit5<N> {
     }
 
     /// The dense output of no step, at y.
-    fn at_rest(y: SVector<f64, N>) -> [SVector<f64, N>; 8] {
-        let mut d = [SVector::zeros(); 8];
+    fn at_rest(y: SVector<f64, N>) -> Coefficients<N> {
+        let mut d = [SVector::zeros(); TERMS];
         d[0] = y;
         d
     }
@@ -371,11 +346,13 @@ impl<const N: usize> Tsit5<N> {
             t + h,
             &(y + h * (A61 * k1 + A62 * k2 + A63 * k3 + A64 * k4 + A65 * k5)),
         );
-        let y_new = y + h * (B1 * k1 + B2 * k2 + B3 * k3 + B4 * k4 + B5 * k5 + B6 * k6);
+        let delta = h * (B1 * k1 + B2 * k2 + B3 * k3 + B4 * k4 + B5 * k5 + B6 * k6);
+        let y_new = y + delta;
         let k7 = sys.rhs(t_new, &y_new);
         let e = h * (E1 * k1 + E2 * k2 + E3 * k3 + E4 * k4 + E5 * k5 + E6 * k6 + E7 * k7);
         Trial {
             y_new,
+            delta,
             k: [k2, k3, k4, k5, k6, k7],
             e,
         }
@@ -471,16 +448,8 @@ impl<const N: usize> Tsit5<N> {
             self.cur ^= 1;
             self.keep_next = false;
         }
-        self.dense[self.cur & 1] = [
-            y,
-            h * k1,
-            h * k[0],
-            h * k[1],
-            h * k[2],
-            h * k[3],
-            h * k[4],
-            h * k[5],
-        ];
+        let stages = [&k1, &k[0], &k[1], &k[2], &k[3], &k[4], &k[5]];
+        self.dense[self.cur & 1] = coefficients(&y, h, stages, &trial.delta);
         self.t_prev = t;
         self.h_prev = t_new - t;
         self.h_used = h;
@@ -579,15 +548,16 @@ impl<const N: usize> Tsit5<N> {
             return [self.dense[self.cur & 1][0], self.f, SVector::zeros()];
         }
         let h = self.h_prev;
-        let b = dense_weights(Jet((t - self.t_prev) / h, 1.0, 0.0));
+        let s = (t - self.t_prev) / h;
         let d = &self.dense[self.cur & 1];
-        let mut out = [d[0], SVector::zeros(), SVector::zeros()];
-        for (i, w) in b.iter().enumerate() {
-            out[0] += w.0 * d[i + 1];
-            out[1] += (w.1 / h) * d[i + 1];
-            out[2] += (w.2 / (h * h)) * d[i + 1];
+        // Horner's rule for the value and its two derivatives together.
+        let (mut v, mut v1, mut v2) = (d[4], SVector::zeros(), SVector::zeros());
+        for c in d[..4].iter().rev() {
+            v2 = v2 * s + 2.0 * v1;
+            v1 = v1 * s + v;
+            v = v * s + c;
         }
-        out
+        [v, v1 / h, v2 / (h * h)]
     }
 
     /// y''(t) of the last step's dense output in the components `only` marks (the others,
@@ -598,19 +568,11 @@ impl<const N: usize> Tsit5<N> {
             return out;
         }
         let h = self.h_prev;
-        let inside;
-        let w = if t == self.t_prev {
-            &CURVATURE_WEIGHTS[0]
-        } else if t == self.t_end {
-            &CURVATURE_WEIGHTS[1]
-        } else {
-            inside = dense_weights(Jet((t - self.t_prev) / h, 1.0, 0.0)).map(|w| w.2);
-            &inside
-        };
-        let w = w.map(|w| w / (h * h));
+        let s = (t - self.t_prev) / h;
         let d = &self.dense[self.cur & 1];
         for k in (0..N).filter(|k| only[*k]) {
-            out[k] = w.iter().enumerate().map(|(i, w)| w * d[i + 1][k]).sum();
+            // p''(s) = 2 c₂ + 6 c₃ s + 12 c₄ s².
+            out[k] = (2.0 * d[2][k] + s * (6.0 * d[3][k] + s * (12.0 * d[4][k]))) / (h * h);
         }
         out
     }
@@ -640,52 +602,21 @@ impl<const N: usize> Tsit5<N> {
     }
 }
 
-/// The weights' second derivatives at the step's start and end (θ = 0 and 1).
-static CURVATURE_WEIGHTS: std::sync::LazyLock<[[f64; 7]; 2]> =
-    std::sync::LazyLock::new(|| [0.0, 1.0].map(|s| dense_weights(Jet(s, 1.0, 0.0)).map(|w| w.2)));
-
-/// The weights of the step (wᵢ(1) of the dense output; the last stage has none).
-const STEP_WEIGHTS: [f64; 7] = [B1, B2, B3, B4, B5, B6, 0.0];
-
-/// The dense-output weights as polynomials in the step fraction (degree 4), expanded once.
-static WEIGHTS: std::sync::LazyLock<[Poly; 7]> =
-    std::sync::LazyLock::new(|| dense_weights(Poly::S));
-
 impl<const N: usize> super::extrema::Dense<N> for Tsit5<N> {
     fn jet(&self, t: f64) -> [SVector<f64, N>; 3] {
         self.interpolate_jet(t)
     }
 
-    /// y_k(s) = d₀[k] + Σᵢ dᵢ[k] wᵢ(s), a quartic that takes y and h y' of the step's ends
-    /// there (wᵢ(1) are the weights of the step, wᵢ'(0) and wᵢ'(1) pick the first and the
-    /// last stage): in Hermite form, the cubic through the ends' values and slopes plus
-    /// c s²(1 − s)², c = Σᵢ dᵢ[k] wᵢ₄ its leading coefficient (two sums where the monomial
-    /// coefficients take four; the same polynomial to rounding, tests/solver.rs).
+    /// Component k of the dense output's coefficients ([`coefficients`]).
     fn component(&self, k: usize) -> Along {
         let d = &self.dense[self.cur & 1];
         if self.h_prev == 0.0 {
             return Along::constant(self.t, d[0][k]);
         }
-        let weights: &[Poly; 7] = &WEIGHTS;
-        // The leading coefficient, and the step's increment from its stages (as precise as
-        // the stages, where y_end − y0 would carry an ulp of y into every slope).
-        let (mut c, mut delta) = (0.0, 0.0);
-        for ((w, b), di) in weights.iter().zip(&STEP_WEIGHTS).zip(&d[1..]) {
-            c += w.0[4] * di[k];
-            delta += b * di[k];
-        }
-        let (y0, s0, s1) = (d[0][k], d[1][k], d[7][k]);
-        let p = Poly([
-            y0,
-            s0,
-            3.0 * delta - 2.0 * s0 - s1 + c,
-            s0 + s1 - 2.0 * delta - 2.0 * c,
-            c,
-        ]);
         Along {
             t0: self.t_prev,
             h: self.h_prev,
-            poly: p,
+            poly: Poly(d.map(|c| c[k])),
         }
     }
 }
@@ -693,6 +624,123 @@ impl<const N: usize> super::extrema::Dense<N> for Tsit5<N> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::ops::{Add, Mul, Sub};
+
+    /// The dense-output weights b_i(θ), as in the paper: y(t + θh) = y + h Σ b_i(θ) k_i (the
+    /// oracle of the monomial coefficients the solver keeps). Generic over the number type, so
+    /// that the same lines expand them as polynomials.
+    fn dense_weights<T>(s: T) -> [T; 7]
+    where
+        T: Copy
+            + Mul<Output = T>
+            + Sub<f64, Output = T>
+            + Add<f64, Output = T>
+            + Sub<T, Output = T>,
+        f64: Mul<T, Output = T>,
+    {
+        let s2 = s * s;
+        [
+            -1.0530884977290216
+                * s
+                * (s - 1.3299890189751412)
+                * (s2 - 1.4364028541716351 * s + 0.7139816917074209),
+            0.1017 * s2 * (s2 - 2.1966568338249754 * s + 1.2949852507374631),
+            2.490627285651252793 * s2 * (s2 - 2.38535645472061657 * s + 1.57803468208092486),
+            -16.54810288924490272 * s2 * (s - 1.21712927295533244) * (s - 0.61620406037800089),
+            47.37952196281928122 * s2 * (s - 1.203071208372362603) * (s - 0.658047292653547382),
+            -34.87065786149660974 * s2 * (s - 1.2) * (s - 2.0 / 3.0),
+            2.5 * s2 * (s - 1.0) * (s - 0.6),
+        ]
+    }
+
+    /// The step's weights (wᵢ(1) of the dense output; the last stage has none).
+    const STEP_WEIGHTS: [f64; 7] = [B1, B2, B3, B4, B5, B6, 0.0];
+
+    /// The leading coefficients are the weights' s⁴ coefficients exactly, and the weights
+    /// at s = 1 those of the step.
+    #[test]
+    fn leading_coefficients_and_step_weights_are_the_weights() {
+        let w = dense_weights(Poly::S);
+        for i in 0..7 {
+            assert_eq!(LEADING[i], w[i].0[4], "w{}", i + 1);
+            let off = (w[i].value(1.0) - STEP_WEIGHTS[i]).abs();
+            assert!(off <= 1e-13, "w{}(1) is off by {off:e}", i + 1);
+        }
+    }
+
+    /// y' = 1e-6 cos t on top of y = 1e3: a change over a step far below an ulp of y.
+    struct Drift;
+    impl OdeSystem<1> for Drift {
+        fn rhs(&self, t: f64, _y: &SVector<f64, 1>) -> SVector<f64, 1> {
+            SVector::from([1e-6 * t.cos()])
+        }
+    }
+
+    /// The dense output the solver keeps of each step has the rate of the paper's weights
+    /// form of the step's stages (taken again here) to 1e-9 of the rate's amplitude, 1e-6,
+    /// inside the step: its increment is the stages', not the difference of the ends'
+    /// values (which is off by an ulp of 1e3: 1e-8 of the amplitude and more over these steps).
+    #[test]
+    fn the_kept_dense_output_has_the_rate_of_the_stages() {
+        let y0 = SVector::from([1e3]);
+        let mut s = Tsit5::new(Tolerances::relative(1e-10), 0.0, y0);
+        s.restart(&Drift, 0.0, y0);
+        let slopes = dense_weights(Poly::S).map(|w| w.derivative());
+        for _ in 0..20 {
+            let (t, y, k1) = (s.t, s.y, s.f);
+            s.step(&Drift, f64::INFINITY).unwrap();
+            let (t0, t1) = s.last_step();
+            let trial = Tsit5::attempt(&Drift, t, &y, &k1, s.h_used, t1);
+            let k = [
+                k1, trial.k[0], trial.k[1], trial.k[2], trial.k[3], trial.k[4], trial.k[5],
+            ];
+            for i in 1..10 {
+                let frac = i as f64 / 10.0;
+                let weights_rate: f64 = k
+                    .iter()
+                    .zip(&slopes)
+                    .map(|(k, w)| w.value(frac) * k[0])
+                    .sum();
+                let rate = s.interpolate_jet(t0 + (t1 - t0) * frac)[1][0];
+                assert!(
+                    (rate - weights_rate).abs() <= 1e-9 * 1e-6,
+                    "at {frac} of {t0}..{t1}: {rate} vs {weights_rate}"
+                );
+            }
+        }
+    }
+
+    /// The monomial coefficients of a step are its weights form y + h Σ kᵢ wᵢ(s) to rounding,
+    /// over s in [0, 1], for stages of random sizes and signs.
+    #[test]
+    fn coefficients_are_the_weights_form() {
+        let mut seed = 3u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for _ in 0..200 {
+            let y = SVector::<f64, 3>::from_fn(|_, _| 10.0 * next());
+            let k: [SVector<f64, 3>; 7] = std::array::from_fn(|_| SVector::from_fn(|_, _| next()));
+            let h = 10f64.powf(-3.0 * next().abs());
+            let delta = h * (B1 * k[0] + B2 * k[1] + B3 * k[2] + B4 * k[3] + B5 * k[4] + B6 * k[5]);
+            let d = coefficients(&y, h, k.each_ref(), &delta);
+            let scale = y.amax() + h * k.iter().map(|k| k.amax()).fold(0.0, f64::max);
+            for j in 0..=16 {
+                let s = j as f64 / 16.0;
+                let w = dense_weights(s);
+                let weights_form =
+                    y + h * k.iter().zip(w).map(|(k, w)| w * k).sum::<SVector<f64, 3>>();
+                let ours = interpolate_on(0.0, 1.0, &d, s);
+                assert!(
+                    (ours - weights_form).amax() <= 1e-14 * scale,
+                    "s = {s}: {ours} vs {weights_form}"
+                );
+            }
+        }
+    }
 
     /// `all_finite` against `f64::is_finite` on every special value in every place.
     #[test]
