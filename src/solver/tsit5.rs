@@ -680,12 +680,15 @@ mod tests {
     /// form of the step's stages (taken again here) to 1e-9 of the rate's amplitude, 1e-6,
     /// inside the step: its increment is the stages', not the difference of the ends'
     /// values (which is off by an ulp of 1e3: 1e-8 of the amplitude and more over these steps).
+    /// Its second derivative (`interpolate_jet`, and `curvature` at the ends and inside) is
+    /// the weights form's to 1e-8 of its amplitude, 1e-6.
     #[test]
     fn the_kept_dense_output_has_the_rate_of_the_stages() {
         let y0 = SVector::from([1e3]);
         let mut s = Tsit5::new(Tolerances::relative(1e-10), 0.0, y0);
         s.restart(&Drift, 0.0, y0);
         let slopes = dense_weights(Poly::S).map(|w| w.derivative());
+        let bends = slopes.map(|w| w.derivative());
         for _ in 0..20 {
             let (t, y, k1) = (s.t, s.y, s.f);
             s.step(&Drift, f64::INFINITY).unwrap();
@@ -694,6 +697,25 @@ mod tests {
             let k = [
                 k1, trial.k[0], trial.k[1], trial.k[2], trial.k[3], trial.k[4], trial.k[5],
             ];
+            let h = t1 - t0;
+            for i in 0..=10 {
+                // y'' in t: h Σ kᵢ wᵢ''(s) / h².
+                let frac = i as f64 / 10.0;
+                let t = if i == 10 { t1 } else { t0 + h * frac };
+                let weights_bend: f64 = k
+                    .iter()
+                    .zip(&bends)
+                    .map(|(k, w)| w.value(frac) * k[0])
+                    .sum::<f64>()
+                    / h;
+                let (jet, bend) = (s.interpolate_jet(t)[2][0], s.curvature(t, &[true])[0]);
+                for (what, v) in [("jet", jet), ("curvature", bend)] {
+                    assert!(
+                        (v - weights_bend).abs() <= 1e-8 * 1e-6,
+                        "{what} at {frac} of {t0}..{t1}: {v} vs {weights_bend}"
+                    );
+                }
+            }
             for i in 1..10 {
                 let frac = i as f64 / 10.0;
                 let weights_rate: f64 = k
