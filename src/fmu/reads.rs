@@ -195,8 +195,9 @@ impl Point {
 }
 
 impl Launcher {
-    /// The Float64 values of `vrs`, each checked to be a Float64 variable of the table on the
-    /// way (one pass: a part not yet made is made where it is first needed).
+    /// The Float64 values of `vrs`: by the plan of an earlier Get of the same references if
+    /// one is kept, else each checked to be a Float64 variable of the table on the way (one
+    /// pass, [`Launcher::read_checked`]), which keeps a plan of them.
     pub(super) fn read(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
         if let Some(k) = self.point.plans.iter().position(|p| p.is_for(vrs)) {
             let parts = self.point.plans[k].parts;
