@@ -148,7 +148,7 @@ struct Plan {
 }
 
 impl Plan {
-    const NONE: Plan = Plan {
+    const EMPTY: Plan = Plan {
         len: 0,
         vrs: [0; PLAN_MAX],
         parts: 0,
@@ -182,7 +182,7 @@ impl Default for Point {
             made: 0,
             values: [0.0; SPAN],
             bounds: StepBounds::default(),
-            plans: [Plan::NONE, Plan::NONE],
+            plans: [Plan::EMPTY, Plan::EMPTY],
         }
     }
 }

@@ -284,7 +284,7 @@ pub struct StepBounds {
     key: Option<(f64, f64, u64, Inputs)>,
     /// The Bernstein bounds (lower, upper), made by the classification only for the
     /// quantities the coarse bounds (Σ |c_j| of each polynomial) leave open.
-    pub abs: [(f64, f64); WATCHED],
+    abs: [(f64, f64); WATCHED],
     coarse: [f64; WATCHED],
     /// Each quantity along the step, and the roots reads have located on it.
     pub along: [Along; WATCHED],

@@ -96,8 +96,9 @@ fn interpolate_on<const N: usize>(
     d.iter().rev().fold(SVector::zeros(), |acc, c| acc * s + c)
 }
 
-/// The leading (s⁴) coefficients of the dense-output weights wᵢ(s) ([`dense_weights`]:
-/// each weight's factor, its other factors monic).
+/// The leading (s⁴) coefficients of the dense-output weights wᵢ(s) of the paper (each
+/// weight's factor, its other factors monic; the weights themselves, the oracle, are in the
+/// unit tests below).
 const LEADING: [f64; 7] = [
     -1.0530884977290216,
     0.1017,
