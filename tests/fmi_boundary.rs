@@ -927,7 +927,8 @@ fn panics_and_non_finite_states_are_caught() {
 /// each part of the point where a chunk first needs it; a Get of one goes one at a time), and
 /// so does a Get of references read before (from the read's plan: two lists read first at
 /// every point, after a ground input is set, then two others, one of them differing from a
-/// planned list in one place).
+/// planned list in one place; lists in table order, whose plans copy runs of consecutive
+/// references as blocks, and lists of too many runs for that, read again from their plans).
 /// A reference that is no Float64 variable, anywhere in the list (inside a chunk of four, in
 /// the tail, past the table, past any power of two), is refused with its number, also just
 /// after a read of a list of the same length.
@@ -981,9 +982,22 @@ fn a_get_of_many_references_gives_what_each_alone_gives() {
         let mut near = backwards.clone();
         let (place, other) = (k % near.len(), reals[next(reals.len())]);
         near[place] = other;
+        // Ascending (a master's order: a plan copies its runs of consecutive references as
+        // blocks), and with gaps that leave more runs than a plan copies as blocks.
+        let ascending = reals.clone();
+        let gapped: Vec<u32> = reals.iter().copied().filter(|vr| vr % 7 != 3).collect();
+        let (one, other) = ([&evens, &backwards], [&ascending, &gapped]);
+        let (last, now) = if k % 2 == 0 {
+            (one, other)
+        } else {
+            (other, one)
+        };
         // The first two from the plans of the last point's last two reads (made at this
-        // new point by the plan's parts), the next four not: each makes a plan.
-        let lists = [&evens, &backwards, &vrs, &near, &evens, &backwards];
+        // new point by the plan's parts), the next two not, the other pair twice (the
+        // second time from the plans), and the first two again, each making a plan.
+        let lists = [
+            last[0], last[1], &vrs, &near, now[0], now[1], now[0], now[1], last[0], last[1],
+        ];
         for (j, list) in lists.iter().enumerate() {
             let mut got = vec![0.0; list.len()];
             assert_eq!(get_real(many, list, &mut got), fmi2OK);

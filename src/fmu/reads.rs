@@ -145,18 +145,69 @@ struct Plan {
     len: usize,
     vrs: [u32; PLAN_MAX],
     parts: u8,
+    /// The references as runs of consecutive ones (a master's list in the model
+    /// description's order is a few): (first reference, its place in the list, length), each
+    /// copied as one block; none if the list has more than [`RUNS_MAX`] (read one by one).
+    runs: [(u8, u8, u8); RUNS_MAX],
+    nruns: usize,
 }
+
+/// The most runs of consecutive references a plan copies as blocks.
+const RUNS_MAX: usize = 8;
+
+// A reference and a place in a plan's list fit a byte.
+const _: () = assert!(SPAN <= 256 && PLAN_MAX <= 255);
 
 impl Plan {
     const EMPTY: Plan = Plan {
         len: 0,
         vrs: [0; PLAN_MAX],
         parts: 0,
+        runs: [(0, 0, 0); RUNS_MAX],
+        nruns: 0,
     };
+
+    /// The plan of `vrs`, each a Float64 variable of the table, 2 to [`PLAN_MAX`] of them.
+    fn new(vrs: &[u32]) -> Self {
+        let mut plan = Plan::EMPTY;
+        plan.len = vrs.len();
+        plan.vrs[..vrs.len()].copy_from_slice(vrs);
+        plan.parts = vrs.iter().fold(0, |m, vr| m | PART[*vr as usize]);
+        let mut start = 0;
+        for i in 1..=vrs.len() {
+            if i < vrs.len() && vrs[i] == vrs[i - 1].wrapping_add(1) {
+                continue;
+            }
+            if plan.nruns == RUNS_MAX {
+                plan.nruns = 0;
+                break;
+            }
+            plan.runs[plan.nruns] = (vrs[start] as u8, start as u8, (i - start) as u8);
+            plan.nruns += 1;
+            start = i;
+        }
+        plan
+    }
 
     /// Whether this plan is for the references `vrs` (none is for fewer than two).
     fn is_for(&self, vrs: &[u32]) -> bool {
         self.len >= 2 && vrs == &self.vrs[..self.len]
+    }
+
+    /// The values of the plan's references from a point's `table` (by value reference) into
+    /// `out` (as many as both have: the layer gives one value a reference).
+    #[inline(always)]
+    fn copy(&self, table: &[f64; SPAN], out: &mut [f64]) {
+        if self.nruns == 0 || out.len() != self.len {
+            for (out, vr) in out.iter_mut().zip(&self.vrs[..self.len]) {
+                *out = table[*vr as usize & (SPAN - 1)];
+            }
+            return;
+        }
+        for &(vr, at, n) in &self.runs[..self.nruns] {
+            let (vr, at, n) = (vr as usize, at as usize, n as usize);
+            out[at..at + n].copy_from_slice(&table[vr..vr + n]);
+        }
     }
 }
 
@@ -202,22 +253,13 @@ impl Launcher {
         if let Some(k) = self.point.plans.iter().position(|p| p.is_for(vrs)) {
             let parts = self.point.plans[k].parts;
             self.make(parts)?;
-            for (out, vr) in values.iter_mut().zip(vrs) {
-                *out = self.point.values[*vr as usize & (SPAN - 1)];
-            }
+            self.point.plans[k].copy(&self.point.values, values);
             return Ok(());
         }
         self.read_checked(vrs, values)?;
         if (2..=PLAN_MAX).contains(&vrs.len()) {
-            let mut plan = Plan {
-                len: vrs.len(),
-                vrs: [0; PLAN_MAX],
-                parts: 0,
-            };
-            plan.vrs[..vrs.len()].copy_from_slice(vrs);
-            plan.parts = vrs.iter().fold(0, |m, vr| m | PART[*vr as usize]);
             self.point.plans.swap(0, 1);
-            self.point.plans[0] = plan;
+            self.point.plans[0] = Plan::new(vrs);
         }
         Ok(())
     }
