@@ -118,7 +118,7 @@ impl Case {
                 sim.advance_to(*ti).expect("advance");
                 sim.set_inputs(*inp);
             }
-            let before = sim;
+            let before = sim.clone();
             sim.advance_to(t).expect("advance");
             let o = sim.outputs();
             if sim.release_time() != release {
@@ -149,7 +149,7 @@ fn fall_back_time(sim: Simulator, t: f64) -> f64 {
     let (mut lo, mut hi) = (sim.time(), t);
     for _ in 0..60 {
         let mid = 0.5 * (lo + hi);
-        let mut probe = sim;
+        let mut probe = sim.clone();
         probe.advance_to(mid).expect("advance");
         if probe.phase() == shorad_launch::model::Phase::Held {
             hi = mid;

@@ -29,7 +29,8 @@ impl<M: Model> Instance<M> {
         self.state = s.state;
         self.experiment = s.experiment;
         self.time = s.time;
-        self.model = s.model.clone();
+        // Into the instance's own model (which may keep its buffers).
+        self.model.clone_from(&s.model);
         Ok(())
     }
 

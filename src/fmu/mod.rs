@@ -19,9 +19,14 @@ pub const MODEL_IDENTIFIER: &str = "ShoradLaunch";
 /// Relative tolerance of the embedded solver when the experiment gives none.
 pub const DEFAULT_TOLERANCE: f64 = 1e-6;
 
+/// The most whole steps whose stretches of the summary outputs an instance defers (until a
+/// summary output is read; beyond them each is taken in as the solver leaves it): a default
+/// 3 s launch takes 289 steps, and each kept step is half a kilobyte.
+const DEFERRED_STEPS: usize = 512;
+
 /// One FMU instance's model: parameters and inputs as set, and the simulation once
 /// initialization has ended.
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 pub struct Launcher {
     params: Params,
     inputs: Inputs,
@@ -30,6 +35,25 @@ pub struct Launcher {
     sim: Option<Box<Simulator>>,
     /// The values of the current point, made in parts as Gets ask.
     point: reads::Point,
+}
+
+impl Clone for Launcher {
+    fn clone(&self) -> Self {
+        Self {
+            params: self.params,
+            inputs: self.inputs,
+            sim: self.sim.clone(),
+            point: self.point.clone(),
+        }
+    }
+    /// Keeps this simulation's room for deferred steps (an FMU state set back into an
+    /// instance, `Simulator::clone_from`).
+    fn clone_from(&mut self, source: &Self) {
+        self.params = source.params;
+        self.inputs = source.inputs;
+        self.sim.clone_from(&source.sim);
+        self.point.clone_from(&source.point);
+    }
 }
 
 /// The serialized form of a launcher: before initialization its settings, afterwards the
@@ -206,6 +230,7 @@ impl fmi::Model for Launcher {
         let mut sim =
             Simulator::new(self.params, rtol, experiment.start).map_err(|e| e.to_string())?;
         sim.set_inputs(self.inputs);
+        sim.defer_summary(DEFERRED_STEPS);
         self.sim = Some(Box::new(sim));
         self.point.clear();
         Ok(())

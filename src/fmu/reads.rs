@@ -341,8 +341,13 @@ impl Launcher {
             self.point.made |= missing;
             return Ok(());
         }
-        match &self.sim {
-            Some(sim) => make_from(sim, &self.inputs, &mut self.point, missing),
+        match &mut self.sim {
+            Some(sim) => {
+                if missing & SUMMARY != 0 {
+                    sim.take_in_deferred();
+                }
+                make_from(sim, &self.inputs, &mut self.point, missing)
+            }
             None => self.make_before_initialization(missing)?,
         }
         Ok(())

@@ -143,7 +143,7 @@ impl Simulator {
                 sight_w: e.sight_w,
             }),
             solver,
-            summary: self.summary,
+            summary: self.summary_taken_in(),
         }
     }
 

@@ -2,6 +2,7 @@
 //! with the thrust law's breakpoints as hard stops and the phase events located on the way.
 
 mod checkpoint;
+mod deferred;
 pub mod summary;
 pub mod thrust;
 pub mod watch;
@@ -16,7 +17,10 @@ use crate::model::{
     Transition, STATES,
 };
 use crate::solver::extrema::Point;
-use crate::solver::{Direction, EventFunctions, OdeSystem, SolverError, Stats, Tolerances, Tsit5};
+use crate::solver::{
+    Direction, EventFunctions, OdeSystem, SolverError, Stats, StepView, Tolerances, Tsit5,
+};
+use deferred::Deferred;
 pub use watch::StepBounds;
 use watch::{functionals, Functionals, Summary, WATCHED};
 
@@ -73,7 +77,7 @@ impl EventFunctions<STATES, EVENTS> for Segment<'_> {
 
 /// A launch in progress: the model, the integrator, the phase, and what happened so far.
 /// Its serialized form is a [`Checkpoint`], checked field by field on the way back in.
-#[derive(Clone, Copy, Debug)]
+#[derive(Debug)]
 pub struct Simulator {
     model: Model,
     solver: Tsit5<STATES>,
@@ -104,6 +108,35 @@ pub struct Simulator {
     /// quantities under the present inputs.
     summary: Summary,
     watched: Functionals,
+    /// What the summary is still to take in, in order: the stretches of steps the solver
+    /// has left and the points it restarted from (the records are those up to
+    /// `summary.until` and these). Kept while there is room ([`Simulator::defer_summary`];
+    /// none by default), and taken in as soon as anything asks for the summary or changes
+    /// the quantities watched, so that a run whose summary nobody reads takes in none.
+    deferred: Deferred,
+    /// Whether the summary was asked for since the solver last left a step: if so, the
+    /// next step is taken in as the solver leaves it (the summary is read at every
+    /// communication point, and deferring would only move the work).
+    summary_asked: bool,
+}
+
+impl Clone for Simulator {
+    /// The same launch with the deferred steps taken in (the copy's summary is the same and
+    /// it defers none; a copy into a simulator that defers keeps that one's room,
+    /// `clone_from`).
+    fn clone(&self) -> Self {
+        Self {
+            summary: self.summary_taken_in(),
+            deferred: Deferred::default(),
+            ..*self
+        }
+    }
+    fn clone_from(&mut self, source: &Self) {
+        let mut room = std::mem::take(&mut self.deferred);
+        room.clear();
+        *self = source.clone();
+        self.deferred = room;
+    }
 }
 
 impl Simulator {
@@ -149,14 +182,49 @@ impl Simulator {
             piece,
             summary,
             watched,
+            deferred: Deferred::default(),
+            summary_asked: false,
         })
+    }
+
+    /// Defers the summary's stretches of up to `steps` whole steps (room made now: none is
+    /// made while stepping), to be taken in when the summary is asked for. With no room
+    /// left, a step is taken in when the solver leaves it, as without deferral.
+    pub fn defer_summary(&mut self, steps: usize) {
+        self.take_in();
+        self.deferred = Deferred::with_room(steps);
+    }
+
+    /// Takes the deferred steps into the summary, in order, for a read of the summary (the
+    /// next step the solver leaves is taken in then, not deferred).
+    #[inline]
+    pub fn take_in_deferred(&mut self) {
+        self.summary_asked = true;
+        self.take_in();
+    }
+
+    #[inline]
+    fn take_in(&mut self) {
+        if !self.deferred.is_empty() {
+            let (m, i, w) = (&self.model, &self.inputs, &self.watched);
+            self.deferred.take_into(&mut self.summary, m, i, w);
+            self.deferred.clear();
+        }
+    }
+
+    /// The summary with the deferred steps taken in (a copy).
+    fn summary_taken_in(&self) -> Summary {
+        let mut summary = self.summary;
+        let (m, i, w) = (&self.model, &self.inputs, &self.watched);
+        self.deferred.take_into(&mut summary, m, i, w);
+        summary
     }
 
     /// The summary outputs as of the current time: the records taken in so far, brought up
     /// to now on the last step's dense output (a copy: the records themselves advance a whole
     /// solver step at a time, so that stepping without reading costs one stretch per step).
     pub fn summary(&self) -> Summary {
-        let mut summary = self.summary;
+        let mut summary = self.summary_taken_in();
         self.watch(&mut summary, self.t);
         summary
     }
@@ -166,8 +234,12 @@ impl Simulator {
     /// polynomials along it: a quantity the bounds settle costs a comparison or two, and the
     /// others are taken in on their polynomials (the same dense output, evaluated there
     /// rather than through the state: the figures agree with `summary()`'s to rounding). For
-    /// reads at many points inside one step.
+    /// reads at many points inside one step, with the deferred steps taken in (else as
+    /// `summary()`).
     pub fn summary_figures_with(&self, bounds: &mut StepBounds, out: &mut [f64; 3 * WATCHED]) {
+        if !self.deferred.is_empty() {
+            return self.summary().figures_into(out);
+        }
         let summary = &self.summary;
         let (t0, t1) = self.solver.last_step();
         // Strictly inside a step (at its end the state and rate are the equations', which
@@ -188,16 +260,40 @@ impl Simulator {
         self.summary().figures_into(out);
     }
 
-    /// Brings the records up to the end of the solver's point (before it steps on), in place.
+    /// Brings the records up to `t` inside the solver's last step (before it steps on, or at
+    /// an event), in place, the deferred steps first.
     fn watch_to(&mut self, t: f64) {
+        self.take_in();
         let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
-        watch(&mut self.summary, &self.solver, &self.watched, &seg, t);
+        watch(
+            &mut self.summary,
+            self.solver.view(),
+            &self.watched,
+            &seg,
+            t,
+        );
     }
 
-    /// Brings `summary` up to `t`, inside the solver's last step, from its dense output.
+    /// The rest of the last step, as the solver leaves it: deferred where there is room,
+    /// else taken in (a step of no length has nothing to take in).
+    fn watch_leaving_step(&mut self) {
+        let (t0, t1) = self.solver.last_step();
+        if t1 <= t0 {
+            return;
+        }
+        if self.deferred.has_room() && !std::mem::take(&mut self.summary_asked) {
+            let view = self.solver.view();
+            self.deferred.push_stretch(&view, self.phase, self.piece);
+        } else {
+            self.watch_to(self.solver.t());
+        }
+    }
+
+    /// Brings `summary` (the deferred steps taken in) up to `t`, inside the solver's last
+    /// step, from its dense output.
     fn watch(&self, summary: &mut Summary, t: f64) {
         let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
-        watch(summary, &self.solver, &self.watched, &seg, t);
+        watch(summary, self.solver.view(), &self.watched, &seg, t);
     }
 
     /// Takes the current point into the summary (after a restart: the right limit of an
@@ -208,8 +304,10 @@ impl Simulator {
         self.take_point(&dx);
     }
 
-    /// Takes the current point, where the state's rate is `dx`, into the summary.
+    /// Takes the current point, where the state's rate is `dx`, into the summary (the
+    /// deferred steps first).
     fn take_point(&mut self, dx: &State) {
+        self.take_in();
         self.summary.point(
             &self.watched,
             &Point {
@@ -284,6 +382,8 @@ impl Simulator {
     /// Changes the ground inputs; the integrator restarts from the current point.
     pub fn set_inputs(&mut self, inputs: Inputs) {
         if inputs != self.inputs {
+            // The deferred steps were taken under the inputs before.
+            self.take_in();
             self.inputs = inputs;
             self.watched = functionals(&self.model, &inputs);
             self.restart_here();
@@ -458,7 +558,9 @@ impl Simulator {
                 self.x = *self.solver.y();
                 self.x_lazy = false;
                 on_kept = false;
-                self.watch_to(te);
+                // The solver stands at te (the step's end, or the event it was cut at).
+                debug_assert_eq!(te, self.solver.t());
+                self.watch_leaving_step();
                 self.pending = None;
                 self.needs_restart = true;
                 match index.and_then(|i| self.phase.transition(i)) {
@@ -479,9 +581,15 @@ impl Simulator {
                 self.keep_step = false;
                 self.g = seg.events(self.t, &self.x);
                 self.needs_restart = false;
-                self.summary.until = self.t;
+                // The records end here, and take the point in (where there is room, later).
                 let dx = *self.solver.derivative();
-                self.take_point(&dx);
+                if self.deferred.has_room() {
+                    self.deferred.push_restart(self.t, self.x, dx);
+                } else {
+                    self.take_in();
+                    self.summary.until = self.t;
+                    self.take_point(&dx);
+                }
             }
             // Served from the last step's interpolant when it covers t_out.
             if t_out <= self.solver.t() {
@@ -496,8 +604,9 @@ impl Simulator {
                 self.x = self.kept_state();
                 on_kept = false;
             }
-            // The rest of the last step lies before t_out: take it in before the next step.
-            self.watch_to(self.solver.t());
+            // The rest of the last step lies before t_out: take it in before the next step
+            // (or defer it).
+            self.watch_leaving_step();
             if self.x_lazy {
                 self.solver.keep_previous();
             }
@@ -542,43 +651,41 @@ impl Simulator {
     }
 }
 
-/// Brings `summary` of the quantities `watched` up to `t`, inside the last step of `solver`,
-/// from its dense output; `seg` gives the equations' rate where a quantity needs it.
+/// Brings `summary` of the quantities `watched` up to `t`, inside the step `step` (the
+/// solver's last, or one it has left), from its dense output; `seg` gives the equations'
+/// rate where a quantity needs it.
 fn watch(
     summary: &mut Summary,
-    solver: &Tsit5<STATES>,
+    step: StepView<'_, STATES>,
     watched: &Functionals,
     seg: &Segment,
     t: f64,
 ) {
     let from = summary.until;
-    let (t0, t1) = solver.last_step();
-    if !(t > from && from >= t0 && t <= t1.max(solver.t())) {
+    let (t0, t1) = step.last_step();
+    let (t_point, y_point, dy_point) = step.point();
+    if !(t > from && from >= t0 && t <= t1.max(t_point)) {
         return;
     }
     // The ends: at the step's start and at the solver's point (its end, or an event that
     // cut it short) the state and the equations' rate there; inside the step the
     // interpolant's.
-    let (ts, ys, dys) = solver.step_start();
+    let (ts, ys, dys) = step.step_start();
     let curved = watched.curved();
     let start = if from == ts {
-        [*ys, dys, solver.curvature(ts, curved)]
+        [*ys, dys, step.curvature(ts, curved)]
     } else {
-        solver.interpolate_jet(from)
+        step.interpolate_jet(from)
     };
-    let end = if t == solver.t() {
-        [
-            *solver.y(),
-            *solver.derivative(),
-            solver.curvature(t, curved),
-        ]
+    let end = if t == t_point {
+        [*y_point, *dy_point, step.curvature(t, curved)]
     } else {
-        solver.interpolate_jet(t)
+        step.interpolate_jet(t)
     };
     let mut exact = |t: f64, y: &State| seg.rhs(t, y);
     summary.stretch(
         watched,
-        solver,
+        &step,
         [
             (from, &start[0], &start[1], &start[2]),
             (t, &end[0], &end[1], &end[2]),

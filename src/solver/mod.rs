@@ -1,11 +1,13 @@
 //! Embedded adaptive Runge-Kutta integration with dense output and event location.
 //! Generic over a fixed-size state; knows nothing of the model it integrates.
 
+mod dense;
 mod events;
 pub mod extrema;
 pub mod polynomial;
 mod tsit5;
 
+pub use dense::{DenseStep, StepView};
 pub use events::{find_root, Direction, Outcome};
 pub use tsit5::{StepRecord, Tsit5};
 

@@ -6,8 +6,8 @@
 
 use nalgebra::SVector;
 
-use super::extrema::Along;
-use super::polynomial::{Poly, TERMS};
+use super::dense::{Coefficients, StepView};
+use super::polynomial::TERMS;
 use super::{OdeSystem, SolverError, Stats, Tolerances, MAX_REJECTIONS};
 
 /// One trial step: the new state, the stages k2..k7, and the error estimate.
@@ -76,10 +76,6 @@ const E7: f64 = -1.0 / 66.0;
 fn all_finite<const N: usize>(a: &SVector<f64, N>, b: &SVector<f64, N>) -> bool {
     ((a - a) + (b - b)).sum() == 0.0
 }
-
-/// A step's dense output: the monomial coefficients in s = (t − t_prev)/h_prev of every
-/// component (y at the start, then those of s, s², s³, s⁴).
-type Coefficients<const N: usize> = [SVector<f64, N>; TERMS];
 
 /// The dense output of a step from `t_prev` of length `h_prev` (none if 0) at `t`, by
 /// Horner's rule (as [`Poly::value`], component by component).
@@ -542,49 +538,37 @@ impl<const N: usize> Tsit5<N> {
             .map(|(t_prev, h_prev)| interpolate_on(t_prev, h_prev, other, t))
     }
 
-    /// The last step's dense output at `t` with its first two time derivatives: (y, y', y'').
-    /// y' is the step's derivative at its ends (the interpolant is C¹ there).
-    pub fn interpolate_jet(&self, t: f64) -> [SVector<f64, N>; 3] {
-        if self.h_prev == 0.0 {
-            return [self.dense[self.cur & 1][0], self.f, SVector::zeros()];
+    /// The last accepted step and the integrator's point (its end, or an event inside it).
+    #[inline]
+    pub fn view(&self) -> StepView<'_, N> {
+        StepView {
+            t_prev: self.t_prev,
+            h_prev: self.h_prev,
+            h_used: self.h_used,
+            t_end: self.t_end,
+            d: &self.dense[self.cur & 1],
+            t: self.t,
+            y: &self.y,
+            f: &self.f,
         }
-        let h = self.h_prev;
-        let s = (t - self.t_prev) / h;
-        let d = &self.dense[self.cur & 1];
-        // Horner's rule for the value and its two derivatives together.
-        let (mut v, mut v1, mut v2) = (d[4], SVector::zeros(), SVector::zeros());
-        for c in d[..4].iter().rev() {
-            v2 = v2 * s + 2.0 * v1;
-            v1 = v1 * s + v;
-            v = v * s + c;
-        }
-        [v, v1 / h, v2 / (h * h)]
     }
 
-    /// y''(t) of the last step's dense output in the components `only` marks (the others,
-    /// and all after a restart, where there is no dense output, are zero).
+    /// The last step's dense output at `t` with its first two time derivatives: (y, y', y'')
+    /// ([`StepView::interpolate_jet`]).
+    pub fn interpolate_jet(&self, t: f64) -> [SVector<f64, N>; 3] {
+        self.view().interpolate_jet(t)
+    }
+
+    /// y''(t) of the last step's dense output in the components `only` marks
+    /// ([`StepView::curvature`]).
     pub fn curvature(&self, t: f64, only: &[bool; N]) -> SVector<f64, N> {
-        let mut out = SVector::zeros();
-        if self.h_prev == 0.0 {
-            return out;
-        }
-        let h = self.h_prev;
-        let s = (t - self.t_prev) / h;
-        let d = &self.dense[self.cur & 1];
-        for k in (0..N).filter(|k| only[*k]) {
-            // p''(s) = 2 c₂ + 6 c₃ s + 12 c₄ s².
-            out[k] = (2.0 * d[2][k] + s * (6.0 * d[3][k] + s * (12.0 * d[4][k]))) / (h * h);
-        }
-        out
+        self.view().curvature(t, only)
     }
 
     /// The start of the last step: (t, y, y'), y' the equations' (its first stage).
     pub fn step_start(&self) -> (f64, &SVector<f64, N>, SVector<f64, N>) {
-        if self.h_used == 0.0 {
-            return (self.t_prev, &self.dense[self.cur & 1][0], self.f);
-        }
-        let d = &self.dense[self.cur & 1];
-        (self.t_prev, &d[0], d[1] / self.h_used)
+        let (t, _, dy) = self.view().step_start();
+        (t, &self.dense[self.cur & 1][0], dy)
     }
 
     /// y' at the integrator's current point (the next step's first stage).
@@ -605,26 +589,19 @@ impl<const N: usize> Tsit5<N> {
 
 impl<const N: usize> super::extrema::Dense<N> for Tsit5<N> {
     fn jet(&self, t: f64) -> [SVector<f64, N>; 3] {
-        self.interpolate_jet(t)
+        self.view().jet(t)
     }
 
     /// Component k of the dense output's coefficients ([`coefficients`]).
-    fn component(&self, k: usize) -> Along {
-        let d = &self.dense[self.cur & 1];
-        if self.h_prev == 0.0 {
-            return Along::constant(self.t, d[0][k]);
-        }
-        Along {
-            t0: self.t_prev,
-            h: self.h_prev,
-            poly: Poly(d.map(|c| c[k])),
-        }
+    fn component(&self, k: usize) -> super::extrema::Along {
+        self.view().component(k)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::solver::polynomial::Poly;
     use std::ops::{Add, Mul, Sub};
 
     /// The dense-output weights b_i(θ), as in the paper: y(t + θh) = y + h Σ b_i(θ) k_i (the
