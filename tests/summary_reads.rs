@@ -64,3 +64,46 @@ fn reads_by_bounds_give_the_records_of_the_full_pass() {
     points += compare(soft, ground, 1e-6);
     assert_eq!(points, 9000);
 }
+
+/// Ground inputs set at every communication point (what a master coupling a ground model
+/// does), each a change the launcher cannot feel (1e-15 m under one leg, back and forth):
+/// the records take in each step up to the point of the change before the restart there, so
+/// that the summary is that of the launch with the inputs left alone (peaks to 1e-8 of
+/// their size, their times and the settling times to 1e-6 s), not the communication
+/// points' samples of it (peaks low by up to 3e-5 of their size, times on the 1 ms grid).
+#[test]
+fn inputs_set_at_every_point_leave_the_summary_whole() {
+    use shorad_launch::solver::extrema::Record;
+    let params = Params::default();
+    let mut alone = Simulator::new(params, 1e-9, 0.0).expect("a valid launcher");
+    let mut set = Simulator::new(params, 1e-9, 0.0).expect("a valid launcher");
+    for k in 1..=3000 {
+        let y1 = if k % 2 == 0 { 1e-15 } else { 0.0 };
+        set.set_inputs(Inputs {
+            y1,
+            ..Inputs::default()
+        });
+        let t = k as f64 * 1e-3;
+        alone.advance_to(t).expect("the launch integrates");
+        set.advance_to(t).expect("the launch integrates");
+    }
+    let (a, b) = (alone.summary(), set.summary());
+    for (k, (ra, rb)) in a.records.iter().zip(&b.records).enumerate() {
+        let Record {
+            peak,
+            time,
+            last_above,
+        } = *rb;
+        assert!(
+            (peak - ra.peak).abs() <= 1e-8 * ra.peak.abs(),
+            "quantity {k}: peak {peak} vs {}",
+            ra.peak
+        );
+        assert!(
+            (time - ra.time).abs() <= 1e-6 && (last_above - ra.last_above).abs() <= 1e-6,
+            "quantity {k}: times {:?} vs {:?}",
+            (time, last_above),
+            (ra.time, ra.last_above)
+        );
+    }
+}

@@ -382,8 +382,9 @@ impl Simulator {
     /// Changes the ground inputs; the integrator restarts from the current point.
     pub fn set_inputs(&mut self, inputs: Inputs) {
         if inputs != self.inputs {
-            // The deferred steps were taken under the inputs before.
-            self.take_in();
+            // The records up to now, under the inputs before (the deferred steps first): the
+            // restart takes them on from here.
+            self.watch_to(self.t);
             self.inputs = inputs;
             self.watched = functionals(&self.model, &inputs);
             self.restart_here();
