@@ -15,20 +15,22 @@ for run in 1 2 3; do
     | head -n 1
 done
 # The work inside the FMU's binary (instantiate to free), in instructions: callgrind counts
-# them exactly and repeatably, where wall times drift. Four workloads of examples/work.rs on
+# them exactly and repeatably, where wall times drift. Five workloads of examples/work.rs on
 # the packaged binary: 3000 x fmi2DoStep(1 ms) at rtol 1e-6; the same with fmi2GetReal of
 # every Real output after each step; the same with every Real output but the summary outputs;
-# one dispersion sample (one fmi2DoStep 0-3 s).
+# the same with the summary outputs read once at the end; one dispersion sample (one
+# fmi2DoStep 0-3 s).
 cargo build -q --release --example work
 so=target/fmu/unpacked/binaries/linux64/ShoradLaunch.so
-for mode in launch outputs signals sample; do
+for mode in launch outputs signals summary sample; do
   valgrind --tool=callgrind --callgrind-out-file=/dev/null --collect-atstart=no \
     --toggle-collect='fmi2*' target/release/examples/work "$so" "$mode" 2>&1 \
     | awk -v m="$mode" '/refs:/ { gsub(",", "", $4); printf "%-8s %6.2f million instructions in the FMU (valgrind --tool=callgrind --collect-atstart=no --toggle-collect=fmi2* target/release/examples/work %s)\n", m, $4 / 1e6, m }'
 done
-# Of the launch, the part spent in the summary watch (the running peaks, their times and the
-# settling times, taken in at every solver step; added after the baseline, which had
-# no summary outputs): callgrind counting only inside shorad_launch::simulation::watch.
+# Of the launch with the summary read at the end, the part spent making the summary (the
+# running peaks, their times and the settling times, taken in from every solver step when a
+# summary output is read; added after the baseline, which had no summary outputs):
+# callgrind counting only inside shorad_launch::simulation::watch.
 valgrind --tool=callgrind --callgrind-out-file=/dev/null --collect-atstart=no \
-  --toggle-collect='shorad_launch::simulation::watch' target/release/examples/work "$so" launch 2>&1 \
-  | awk '/refs:/ { gsub(",", "", $4); printf "launch   %6.2f million of them in the summary watch (the same, --toggle-collect=shorad_launch::simulation::watch)\n", $4 / 1e6 }'
+  --toggle-collect='shorad_launch::simulation::watch' target/release/examples/work "$so" summary 2>&1 \
+  | awk '/refs:/ { gsub(",", "", $4); printf "summary  %6.2f million of them making the summary (the same, --toggle-collect=shorad_launch::simulation::watch)\n", $4 / 1e6 }'

@@ -4,6 +4,9 @@
 //! - `outputs`: the same, with fmi2GetReal of every Real output after each step;
 //! - `signals`: the same, with fmi2GetReal of every Real output but the summary outputs (the
 //!   running peaks, their times and the settling times) after each step;
+//! - `summary`: the same as `launch`, with fmi2GetReal of the summary outputs once, after
+//!   the last step (the summary outputs are made only when one is read: this is what making
+//!   them costs a launch);
 //! - `sample`: one dispersion sample: instantiate, set the parameters, initialize, one
 //!   fmi2DoStep 0-3 s, read the summary outputs, free.
 //!
@@ -17,7 +20,7 @@ use shorad_launch::model::{Params, PARAMS};
 
 fn main() -> Result<(), String> {
     let mut args = std::env::args().skip(1);
-    let usage = "usage: work LIBRARY launch|outputs|signals|sample [RUNS]";
+    let usage = "usage: work LIBRARY launch|outputs|signals|summary|sample [RUNS]";
     let so = args.next().ok_or(usage)?;
     let mode = args.next().ok_or(usage)?;
     let runs: usize = args
@@ -38,7 +41,7 @@ fn main() -> Result<(), String> {
     for _ in 0..runs {
         let mut fmu = Instance::new(&lib, "work", GUID)?;
         match mode.as_str() {
-            "launch" | "outputs" | "signals" => {
+            "launch" | "outputs" | "signals" | "summary" => {
                 let read = match mode.as_str() {
                     "outputs" => &all[..],
                     "signals" => &signals[..],
@@ -50,6 +53,9 @@ fn main() -> Result<(), String> {
                     if !read.is_empty() {
                         fmu.get_real(read, &mut out[..read.len()])?;
                     }
+                }
+                if mode == "summary" {
+                    fmu.get_real(&summary, &mut out[..summary.len()])?;
                 }
             }
             "sample" => {
