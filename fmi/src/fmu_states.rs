@@ -38,6 +38,7 @@ impl<M: Model> Instance<M> {
     // the registry's, never dereferenced.
 
     pub fn get_fmu_state(&mut self, slot: Handle) -> Result<Handle> {
+        self.model.before_snapshot();
         let snap = self.snapshot();
         self.states.store(slot, snap)
     }

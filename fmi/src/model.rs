@@ -327,4 +327,8 @@ pub trait Model: Clone + 'static {
     /// The time the model stands at once initialized (None before), which an FMU state's
     /// header must agree with.
     fn time(&self) -> Option<f64>;
+    /// Called on the instance before it is copied into an FMU state: a model that defers
+    /// work its outputs will need does it here, once, so that the instance and its copy both
+    /// have it (else every copy would do it again). By default nothing.
+    fn before_snapshot(&mut self) {}
 }

@@ -343,6 +343,13 @@ impl fmi::Model for Launcher {
     fn time(&self) -> Option<f64> {
         self.sim.as_deref().map(Simulator::time)
     }
+
+    /// The kept steps taken into the summary (the FMU state's copy then copies none).
+    fn before_snapshot(&mut self) {
+        if let Some(sim) = &mut self.sim {
+            sim.take_in_deferred();
+        }
+    }
 }
 
 /// Logs the release and the exit if they happened since the phase was `before`.

@@ -342,12 +342,7 @@ impl Launcher {
             return Ok(());
         }
         match &mut self.sim {
-            Some(sim) => {
-                if missing & SUMMARY != 0 {
-                    sim.take_in_deferred();
-                }
-                make_from(sim, &self.inputs, &mut self.point, missing)
-            }
+            Some(sim) => make_from(sim, &self.inputs, &mut self.point, missing),
             None => self.make_before_initialization(missing)?,
         }
         Ok(())
@@ -358,15 +353,15 @@ impl Launcher {
     #[cold]
     #[inline(never)]
     fn make_before_initialization(&mut self, missing: u8) -> Result<(), String> {
-        let sim = self.setup_simulator()?;
-        make_from(&sim, &self.inputs, &mut self.point, missing);
+        let mut sim = self.setup_simulator()?;
+        make_from(&mut sim, &self.inputs, &mut self.point, missing);
         Ok(())
     }
 }
 
 /// Makes the parts `missing` (state, outputs, summary) of the point of `sim`.
 #[inline(always)]
-fn make_from(sim: &Simulator, inputs: &Inputs, point: &mut Point, missing: u8) {
+fn make_from(sim: &mut Simulator, inputs: &Inputs, point: &mut Point, missing: u8) {
     if missing & (STATE | OUTPUTS) != 0 {
         let x = if point.made & STATE != 0 {
             State::from_fn(|i, _| point.values[STATE_VR[i]])

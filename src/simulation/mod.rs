@@ -234,12 +234,10 @@ impl Simulator {
     /// polynomials along it: a quantity the bounds settle costs a comparison or two, and the
     /// others are taken in on their polynomials (the same dense output, evaluated there
     /// rather than through the state: the figures agree with `summary()`'s to rounding). For
-    /// reads at many points inside one step, with the deferred steps taken in (else as
-    /// `summary()`).
-    pub fn summary_figures_with(&self, bounds: &mut StepBounds, out: &mut [f64; 3 * WATCHED]) {
-        if !self.deferred.is_empty() {
-            return self.summary().figures_into(out);
-        }
+    /// reads at many points inside one step (the deferred steps taken in first, as for a
+    /// read: `take_in_deferred`).
+    pub fn summary_figures_with(&mut self, bounds: &mut StepBounds, out: &mut [f64; 3 * WATCHED]) {
+        self.take_in_deferred();
         let summary = &self.summary;
         let (t0, t1) = self.solver.last_step();
         // Strictly inside a step (at its end the state and rate are the equations', which
