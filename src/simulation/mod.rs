@@ -630,10 +630,13 @@ impl Simulator {
             if reached == Advance::Reached {
                 let now = self.solver.t().min(t_out);
                 if let Some(at) = on_step(now) {
+                    // Inside the step just taken (whose dense output stands): the steps
+                    // before it were offered and passed.
+                    let earliest = self.t.max(self.solver.last_step().0);
                     t_out = if at.is_nan() {
                         now
                     } else {
-                        at.clamp(self.t, now)
+                        at.clamp(earliest, now)
                     };
                     reached = Advance::Requested(t_out);
                 }
