@@ -31,7 +31,7 @@ pub struct StepView<'a, const N: usize> {
     pub(super) f: &'a SVector<f64, N>,
 }
 
-impl<const N: usize> StepView<'_, N> {
+impl<'a, const N: usize> StepView<'a, N> {
     /// The interval of the step (where the dense output is valid).
     pub fn last_step(&self) -> (f64, f64) {
         (self.t_prev, self.t_end)
@@ -78,7 +78,7 @@ impl<const N: usize> StepView<'_, N> {
     }
 
     /// The start of the step: (t, y, y'), y' the equations' (its first stage).
-    pub fn step_start(&self) -> (f64, &SVector<f64, N>, SVector<f64, N>) {
+    pub fn step_start(&self) -> (f64, &'a SVector<f64, N>, SVector<f64, N>) {
         if self.h_used == 0.0 {
             return (self.t_prev, &self.d[0], *self.f);
         }

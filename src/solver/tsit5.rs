@@ -567,8 +567,7 @@ impl<const N: usize> Tsit5<N> {
 
     /// The start of the last step: (t, y, y'), y' the equations' (its first stage).
     pub fn step_start(&self) -> (f64, &SVector<f64, N>, SVector<f64, N>) {
-        let (t, _, dy) = self.view().step_start();
-        (t, &self.dense[self.cur & 1][0], dy)
+        self.view().step_start()
     }
 
     /// y' at the integrator's current point (the next step's first stage).
