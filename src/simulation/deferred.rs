@@ -110,13 +110,12 @@ impl Deferred {
                     watch(summary, step, watched, &seg, step.point().0);
                 }
                 Entry::Restart { t, x, dx } => {
-                    summary.until = *t;
                     let p = Point {
                         t: *t,
                         y: x,
                         dy: dx,
                     };
-                    summary.point(watched, &p);
+                    summary.restart(watched, &p);
                 }
             }
         }

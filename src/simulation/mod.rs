@@ -586,8 +586,12 @@ impl Simulator {
                     self.deferred.push_restart(self.t, self.x, dx);
                 } else {
                     self.take_in();
-                    self.summary.until = self.t;
-                    self.take_point(&dx);
+                    let p = Point {
+                        t: self.t,
+                        y: &self.x,
+                        dy: &dx,
+                    };
+                    self.summary.restart(&self.watched, &p);
                 }
             }
             // Served from the last step's interpolant when it covers t_out.

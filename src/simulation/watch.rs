@@ -158,6 +158,13 @@ impl Summary {
         self.until = self.until.max(p.t);
     }
 
+    /// Takes in a restart's point: the records end there (what lay beyond it, on a step left
+    /// at a failed one, is integrated again from it) and take it in.
+    pub fn restart(&mut self, f: &Functionals, p: &Point<STATES>) {
+        self.until = p.t;
+        self.point(f, p);
+    }
+
     /// Takes in a stretch of a step whose dense output is `dense`, given (t, y, y', y'') at
     /// both ends, y' the one to count there (the equations' where known: at the step's ends
     /// and at an event, the left limit); `exact` evaluates the state's rate from the
