@@ -19,8 +19,8 @@ fn compare(params: Params, inputs: Inputs, rtol: f64) -> usize {
         let t = k as f64 * 1e-3;
         sim.advance_to(t).expect("the launch integrates");
         let exact = sim.summary();
-        let mut fast = [0.0; 3 * WATCHED];
-        sim.summary_figures_with(&mut bounds, &mut fast);
+        sim.summary_figures_with(&mut bounds);
+        let fast = bounds.figures();
         for (k, (w, b)) in Watched::ALL.iter().zip(&exact.records).enumerate() {
             let figure = |f: Figure| fast[Summary::slot(*w, f)];
             let (peak, time, last_above) = (

@@ -380,6 +380,7 @@ impl Simulator {
             }
         }
         sim.summary = c.summary;
+        sim.records_id = super::fresh_id();
         // The equations must be finite where a stepping launch stands. (A state set from
         // outside, as in Model Exchange, may legitimately not be: a time set past a time
         // event the importer has not handled keeps the old piece of the thrust law; every

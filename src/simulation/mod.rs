@@ -21,8 +21,8 @@ use crate::solver::{
     Direction, EventFunctions, OdeSystem, SolverError, Stats, StepView, Tolerances, Tsit5,
 };
 use deferred::Deferred;
-pub use watch::StepBounds;
-use watch::{functionals, Functionals, Summary, WATCHED};
+use watch::{functionals, Functionals, Summary};
+pub use watch::{Quantities, StepBounds};
 
 /// The most solver steps one `advance_to` may take (a bound on its loop: at the default step
 /// cap a default launch needs a few hundred per simulated second).
@@ -107,6 +107,10 @@ pub struct Simulator {
     /// whole solver step at a time; `summary()` brings them up to now), and the watched
     /// quantities under the present inputs.
     summary: Summary,
+    /// The version of the records: a number no other version of any simulator's records
+    /// has ([`fresh_id`]), new whenever they change, so that a reader's figures made from
+    /// them are known to hold while it stands ([`StepBounds`]).
+    records_id: u64,
     watched: Functionals,
     /// What the summary is still to take in, in order: the stretches of steps the solver
     /// has left and the points it restarted from (the records are those up to
@@ -127,6 +131,7 @@ impl Clone for Simulator {
     fn clone(&self) -> Self {
         Self {
             summary: self.summary_taken_in(),
+            records_id: fresh_id(),
             deferred: Deferred::default(),
             ..*self
         }
@@ -181,6 +186,7 @@ impl Simulator {
             keep_step: false,
             piece,
             summary,
+            records_id: fresh_id(),
             watched,
             deferred: Deferred::default(),
             summary_asked: false,
@@ -206,6 +212,7 @@ impl Simulator {
     #[inline]
     fn take_in(&mut self) {
         if !self.deferred.is_empty() {
+            self.records_id = fresh_id();
             let (m, i, w) = (&self.model, &self.inputs, &self.watched);
             self.deferred.take_into(&mut self.summary, m, i, w);
             self.deferred.clear();
@@ -229,14 +236,17 @@ impl Simulator {
         summary
     }
 
-    /// The figures of `summary()` ([`Summary::figures_into`]) into `out`, where `bounds` holds
-    /// (or is given) the bounds of the watched quantities over the last step and their
-    /// polynomials along it: a quantity the bounds settle costs a comparison or two, and the
-    /// others are taken in on their polynomials (the same dense output, evaluated there
-    /// rather than through the state: the figures agree with `summary()`'s to rounding). For
-    /// reads at many points inside one step (the deferred steps taken in first, as for a
-    /// read: `take_in_deferred`).
-    pub fn summary_figures_with(&mut self, bounds: &mut StepBounds, out: &mut [f64; 3 * WATCHED]) {
+    /// The figures of `summary()` ([`Summary::figures_into`]) into the figures of `bounds`
+    /// ([`StepBounds::figures`]), which holds (or is given) the bounds of the watched
+    /// quantities over the last step and their polynomials along it: a quantity the bounds
+    /// settle costs a comparison or two, and the others are taken in on their polynomials
+    /// (the same dense output, evaluated there rather than through the state: the figures
+    /// agree with `summary()`'s to rounding). For reads at many points inside one step (the
+    /// deferred steps taken in first, as for a read: `take_in_deferred`). Returns the
+    /// quantities whose figures were written: at a later point inside the same step, from
+    /// the same records, only those the bounds leave to the point (the others' figures
+    /// stay as the last read left them).
+    pub fn summary_figures_with(&mut self, bounds: &mut StepBounds) -> Quantities {
         self.take_in_deferred();
         let summary = &self.summary;
         let (t0, t1) = self.solver.last_step();
@@ -245,23 +255,25 @@ impl Simulator {
         if t1 > t0 && self.t > summary.until && summary.until >= t0 && self.t < self.solver.t() {
             let key = (t0, t1, self.solver.stats().accepted, self.inputs);
             bounds.for_step(key, &self.watched, &self.solver);
-            bounds.classify(summary);
-            let open = summary.figures_by_bounds(bounds, self.t, out);
+            bounds.classify(summary, self.records_id);
+            let (written, open) = summary.figures_by_bounds(self.records_id, bounds, self.t);
             if !open.is_empty() {
                 let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
                 let mut exact = |t: f64, y: &State| seg.rhs(t, y);
                 let (f, dense) = (&self.watched, &self.solver);
-                summary.figures_along(f, dense, bounds, self.t, &mut exact, open, out);
+                summary.figures_along(f, dense, bounds, self.t, &mut exact, open);
             }
-            return;
+            return written;
         }
-        self.summary().figures_into(out);
+        bounds.set_figures(&self.summary());
+        Quantities::ALL
     }
 
     /// Brings the records up to `t` inside the solver's last step (before it steps on, or at
     /// an event), in place, the deferred steps first.
     fn watch_to(&mut self, t: f64) {
         self.take_in();
+        self.records_id = fresh_id();
         let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
         watch(
             &mut self.summary,
@@ -306,6 +318,7 @@ impl Simulator {
     /// deferred steps first).
     fn take_point(&mut self, dx: &State) {
         self.take_in();
+        self.records_id = fresh_id();
         self.summary.point(
             &self.watched,
             &Point {
@@ -586,6 +599,7 @@ impl Simulator {
                     self.deferred.push_restart(self.t, self.x, dx);
                 } else {
                     self.take_in();
+                    self.records_id = fresh_id();
                     let p = Point {
                         t: self.t,
                         y: &self.x,
@@ -698,6 +712,14 @@ fn watch(
         ],
         &mut exact,
     );
+}
+
+/// A number that no earlier call returned, in this process: the version of a simulator's
+/// records (`Simulator::records_id`).
+fn fresh_id() -> u64 {
+    use std::sync::atomic::{AtomicU64, Ordering};
+    static NEXT: AtomicU64 = AtomicU64::new(0);
+    NEXT.fetch_add(1, Ordering::Relaxed)
 }
 
 /// Where an advance ended.

@@ -187,43 +187,52 @@ impl Summary {
     }
 
     /// The figures at `t` inside a step whose bounds of each |f| are `bounds`, from the
-    /// records at the step's start (these; `bounds` classified for them,
-    /// [`StepBounds::classify`]), for the quantities whose records the bounds settle: below
-    /// 0.99 of its peak throughout, a quantity neither sets a peak nor (a uses-rate one) calls
-    /// for the exact rate (and one whose settling is not tracked keeps its records); inside
-    /// the band throughout, a settling time stays; outside it
-    /// throughout, the settling time (or, with its value at the end at or above the band,
-    /// whatever the turns) is the stretch's end. These are the figures the stretch would give,
-    /// written into `out`; returns the quantities the bounds leave open, to be taken in by
-    /// `figures_along` on their polynomials along the step (`bounds.along`), the ends the
-    /// polynomials' values and slopes (a read inside a step needs no state or rate there).
-    /// The records stay as they are.
+    /// records at the step's start (these, whose version is `id`; `bounds` classified for
+    /// them, [`StepBounds::classify`]), for the quantities whose records the bounds settle:
+    /// below 0.99 of its peak throughout, a quantity neither sets a peak nor (a uses-rate one)
+    /// calls for the exact rate (and one whose settling is not tracked keeps its records);
+    /// inside the band throughout, a settling time stays; outside it throughout, the settling
+    /// time (or, with its value at the end at or above the band, whatever the turns) is the
+    /// stretch's end. These are the figures the stretch would give, written into the
+    /// bounds' figures ([`StepBounds::figures`]); returns the quantities whose figures it
+    /// wrote (all of them, unless the figures held are of a read of the same records under
+    /// the same classification: then only those the bounds leave to the point, whose
+    /// figures are the only ones that move from point to point) and the quantities the
+    /// bounds leave open, to be taken in by `figures_along` on their polynomials along the
+    /// step (`bounds.along`), the ends the polynomials' values and slopes (a read inside a
+    /// step needs no state or rate there). The records stay as they are.
     pub fn figures_by_bounds(
         &self,
-        bounds: &StepBounds,
+        id: u64,
+        bounds: &mut StepBounds,
         t: f64,
-        out: &mut [f64; 3 * WATCHED],
-    ) -> Quantities {
-        self.figures_into(out);
+    ) -> (Quantities, Quantities) {
+        let moving = bounds.above.union(bounds.above_if).union(bounds.open);
+        let written = if bounds.figures_for == Some(id) {
+            moving
+        } else {
+            self.figures_into(&mut bounds.figures);
+            bounds.figures_for = Some(id);
+            Quantities::ALL
+        };
         let settle = |k: usize| Self::slot(Watched::ALL[k], Figure::Settle);
         let mut open = bounds.open;
         for k in bounds.above.iter() {
-            out[settle(k)] = t;
+            bounds.figures[settle(k)] = t;
         }
         for k in bounds.above_if.iter() {
             // Above the band at t by the value there, less its margin; open otherwise.
             if bounds.along[k].value(t).abs() - MARGIN * bounds.abs[k].1 >= bounds.band[k] {
-                out[settle(k)] = t;
+                bounds.figures[settle(k)] = t;
             } else {
                 open.insert(k);
             }
         }
-        open
+        (written, open)
     }
 
     /// The figures at `t` inside the step of the quantities in `which` (those the bounds
-    /// leave open, [`Summary::figures_by_bounds`]), into `out`.
-    #[allow(clippy::too_many_arguments)] // a stretch's context (as `stretch`) and the read's
+    /// leave open, [`Summary::figures_by_bounds`]), into the bounds' figures.
     pub fn figures_along(
         &self,
         f: &Functionals,
@@ -232,7 +241,6 @@ impl Summary {
         t: f64,
         exact: &mut dyn FnMut(f64, &State) -> State,
         which: Quantities,
-        out: &mut [f64; 3 * WATCHED],
     ) {
         for k in which.iter() {
             let a = &bounds.along[k];
@@ -243,7 +251,7 @@ impl Summary {
             };
             let mut record = self.records[k];
             record.step(&f[k], Watched::ALL[k].track(), ends, dense, known, exact);
-            out[3 * k..3 * k + 3].copy_from_slice(&record.figures());
+            bounds.figures[3 * k..3 * k + 3].copy_from_slice(&record.figures());
         }
     }
 
@@ -266,20 +274,36 @@ const MARGIN: f64 = 1e-9;
 pub struct Quantities(u16);
 
 impl Quantities {
+    /// Every watched quantity.
+    pub const ALL: Quantities = Quantities((1 << WATCHED) - 1);
     pub fn insert(&mut self, k: usize) {
         self.0 |= 1 << k;
     }
     pub fn is_empty(self) -> bool {
         self.0 == 0
     }
+    pub fn union(self, other: Quantities) -> Quantities {
+        Quantities(self.0 | other.0)
+    }
     /// The quantities in the set, in order.
-    pub fn iter(self) -> impl Iterator<Item = usize> {
-        let mut bits = self.0;
-        std::iter::from_fn(move || {
-            let k = bits.trailing_zeros() as usize;
-            bits &= bits.wrapping_sub(1);
-            (k < WATCHED).then_some(k)
-        })
+    pub fn iter(self) -> QuantitiesIter {
+        QuantitiesIter(self.0)
+    }
+}
+
+/// The quantities of a set, in order ([`Quantities::iter`]).
+pub struct QuantitiesIter(u16);
+
+impl Iterator for QuantitiesIter {
+    type Item = usize;
+    #[inline]
+    fn next(&mut self) -> Option<usize> {
+        if self.0 == 0 {
+            return None;
+        }
+        let k = self.0.trailing_zeros() as usize;
+        self.0 &= self.0 - 1;
+        Some(k)
     }
 }
 
@@ -308,7 +332,12 @@ pub struct StepBounds {
     above_if: Quantities,
     open: Quantities,
     band: [f64; WATCHED],
-    settled_for: Option<[f64; WATCHED]>,
+    settled_for: Option<u64>,
+    /// The figures the last read left ([`Summary::figures_by_bounds`]), and the version of
+    /// the records they were made from under the present classification (none once the
+    /// bounds are made or classified again, or after a read outside a step).
+    figures: [f64; 3 * WATCHED],
+    figures_for: Option<u64>,
 }
 
 impl StepBounds {
@@ -335,19 +364,20 @@ impl StepBounds {
         self.key = Some(key);
         self.roots = [Roots::default(); WATCHED];
         self.settled_for = None;
+        self.figures_for = None;
     }
 
     /// Classifies each quantity for reads inside the step from the records `start` at its
-    /// start ([`Summary::figures_by_bounds`]), unless done for these records.
+    /// start ([`Summary::figures_by_bounds`]), whose version is `id`, unless done for
+    /// these records.
     #[inline]
-    pub fn classify(&mut self, start: &Summary) {
-        let peaks = start.records.map(|r| r.peak);
-        if self.settled_for != Some(peaks) {
-            self.classify_for(start, peaks);
+    pub fn classify(&mut self, start: &Summary, id: u64) {
+        if self.settled_for != Some(id) {
+            self.classify_for(start, id);
         }
     }
 
-    fn classify_for(&mut self, start: &Summary, peaks: [f64; WATCHED]) {
+    fn classify_for(&mut self, start: &Summary, id: u64) {
         (self.above, self.above_if, self.open) = Default::default();
         for (k, r) in start.records.iter().enumerate() {
             let band = SETTLING_SHARE * r.peak.abs();
@@ -370,7 +400,19 @@ impl StepBounds {
                 self.band[k] = band * (1.0 + MARGIN);
             }
         }
-        self.settled_for = Some(peaks);
+        self.settled_for = Some(id);
+        self.figures_for = None;
+    }
+
+    /// The figures of the last read (each at its place, [`Summary::slot`]).
+    pub fn figures(&self) -> &[f64; 3 * WATCHED] {
+        &self.figures
+    }
+
+    /// The figures `summary` gives, whole (a read outside a step).
+    pub fn set_figures(&mut self, summary: &Summary) {
+        summary.figures_into(&mut self.figures);
+        self.figures_for = None;
     }
 }
 
@@ -387,6 +429,8 @@ impl Default for StepBounds {
             open: Quantities::default(),
             band: [0.0; WATCHED],
             settled_for: None,
+            figures: [0.0; 3 * WATCHED],
+            figures_for: None,
         }
     }
 }

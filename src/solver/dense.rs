@@ -99,7 +99,7 @@ impl<const N: usize> Dense<N> for StepView<'_, N> {
         Along {
             t0: self.t_prev,
             h: self.h_prev,
-            poly: Poly(self.d.map(|c| c[k])),
+            poly: Poly(std::array::from_fn(|j| self.d[j][k])),
         }
     }
 }
