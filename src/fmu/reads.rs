@@ -9,7 +9,7 @@
 use super::variables::{Access, STATE_OF, VARIABLES};
 use super::Launcher;
 use crate::model::{Inputs, State};
-use crate::simulation::watch::{Summary, WATCHED};
+use crate::simulation::watch::Summary;
 use crate::simulation::{Simulator, StepBounds};
 
 /// The part of a point's values a Float64 variable belongs to (a bit of a mask).
@@ -116,24 +116,8 @@ static INTEGER_VRS: [usize; INTEGERS] = {
     }
     out
 };
-/// Each watched quantity's summary outputs: (value reference, place among the summary's
-/// figures) of each, and how many it has.
-static SUMMARY_SLOTS: [([(usize, usize); 3], usize); WATCHED] = {
-    let vrs: [usize; count(SUMMARY)] = members(SUMMARY);
-    let mut slots = [([(0, 0); 3], 0); WATCHED];
-    let mut k = 0;
-    while k < vrs.len() {
-        if let Access::Summary(w, figure) = VARIABLES[vrs[k]].access {
-            let (of, n) = &mut slots[w as usize];
-            of[*n] = (vrs[k], Summary::slot(w, figure));
-            *n += 1;
-        }
-        k += 1;
-    }
-    slots
-};
-
-static SUMMARY_SLOTS_FLAT: [(usize, usize); count(SUMMARY)] = {
+/// Each summary output's value reference and its place among the summary's figures.
+static SUMMARY_SLOTS: [(usize, usize); count(SUMMARY)] = {
     let vrs: [usize; count(SUMMARY)] = members(SUMMARY);
     let mut slots = [(0, 0); count(SUMMARY)];
     let mut k = 0;
@@ -404,7 +388,7 @@ fn make_from(sim: &mut Simulator, inputs: &Inputs, point: &mut Point, missing: u
         // values are those the last read copied (only this copies them).
         if !sim.summary_figures_with(&mut point.bounds).is_empty() {
             let figures = point.bounds.figures();
-            for &(vr, slot) in &SUMMARY_SLOTS_FLAT {
+            for &(vr, slot) in &SUMMARY_SLOTS {
                 point.values[vr] = figures[slot];
             }
         }
