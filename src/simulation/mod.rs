@@ -253,7 +253,7 @@ impl Simulator {
         // Strictly inside a step (at its end the state and rate are the equations', which
         // the dense output's bounds do not cover exactly), from where the records stand.
         if t1 > t0 && self.t > summary.until && summary.until >= t0 && self.t < self.solver.t() {
-            let key = (t0, t1, self.solver.stats().accepted, self.inputs);
+            let key = (t0, t1, self.solver.stats().accepted, self.records_id);
             bounds.for_step(key, &self.watched, &self.solver);
             bounds.classify(summary, self.records_id);
             let (written, open) = summary.figures_by_bounds(self.records_id, bounds, self.t);

@@ -244,7 +244,13 @@ impl Summary {
     ) {
         for k in which.iter() {
             let a = &bounds.along[k];
-            let ends = [self.until, t].map(|t| (t, a.value(t), a.slope(t)));
+            // The start is the same for every read from these records (made once).
+            if !bounds.start_made.contains(k) {
+                let u = self.until;
+                bounds.start[k] = (u, a.value(u), a.slope(u));
+                bounds.start_made.insert(k);
+            }
+            let ends = [bounds.start[k], (t, a.value(t), a.slope(t))];
             let known = Known {
                 along: Some(a),
                 roots: Some(&mut bounds.roots[k]),
@@ -282,6 +288,9 @@ impl Quantities {
     pub fn is_empty(self) -> bool {
         self.0 == 0
     }
+    pub fn contains(self, k: usize) -> bool {
+        self.0 & (1 << k) != 0
+    }
     pub fn union(self, other: Quantities) -> Quantities {
         Quantities(self.0 | other.0)
     }
@@ -307,12 +316,18 @@ impl Iterator for QuantitiesIter {
     }
 }
 
+/// What a step's bounds are made for: the step (start, end, accepted steps so far) and the
+/// version of the records at its start, which is new whenever the inputs, and with them the
+/// functionals the quantities' polynomials are made of, change (`Simulator::set_inputs`
+/// brings the records up to the change).
+pub type StepKey = (f64, f64, u64, u64);
+
 /// Bounds of each watched |f| over one solver step, from its dense output: (lower, upper).
 /// Made once a step, when the summary is first read inside it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StepBounds {
-    /// The step and the inputs they were made for: (start, end, accepted steps so far).
-    key: Option<(f64, f64, u64, Inputs)>,
+    /// What they were made for.
+    key: Option<StepKey>,
     /// The Bernstein bounds (lower, upper), made by the classification only for the
     /// quantities the coarse bounds (Σ |c_j| of each polynomial) leave open.
     abs: [(f64, f64); WATCHED],
@@ -338,26 +353,26 @@ pub struct StepBounds {
     /// bounds are made or classified again, or after a read outside a step).
     figures: [f64; 3 * WATCHED],
     figures_for: Option<u64>,
+    /// Each open quantity's (t, f, f') where the records end, for the quantities in
+    /// `start_made` (made by the first read that takes one in, for the classification's
+    /// records).
+    start: [(f64, f64, f64); WATCHED],
+    start_made: Quantities,
 }
 
 impl StepBounds {
     /// The bounds for the step `key` of `dense` under functionals `f`, made if not held.
     #[inline]
-    pub fn for_step(
-        &mut self,
-        key: (f64, f64, u64, Inputs),
-        f: &Functionals,
-        dense: &dyn Dense<STATES>,
-    ) {
+    pub fn for_step(&mut self, key: StepKey, f: &Functionals, dense: &dyn Dense<STATES>) {
         if self.key != Some(key) {
             self.make(key, f, dense);
         }
     }
 
-    fn make(&mut self, key: (f64, f64, u64, Inputs), f: &Functionals, dense: &dyn Dense<STATES>) {
-        let mut y = Components::new(dense);
+    fn make(&mut self, key: StepKey, f: &Functionals, dense: &dyn Dense<STATES>) {
+        let y = Components::new(dense);
         for (k, w) in f.iter().enumerate() {
-            let f = w.along(&mut y);
+            let f = w.along(&y);
             self.coarse[k] = f.poly.coarse_bound();
             self.along[k] = f;
         }
@@ -402,6 +417,7 @@ impl StepBounds {
         }
         self.settled_for = Some(id);
         self.figures_for = None;
+        self.start_made = Quantities::default();
     }
 
     /// The figures of the last read (each at its place, [`Summary::slot`]).
@@ -431,6 +447,8 @@ impl Default for StepBounds {
             settled_for: None,
             figures: [0.0; 3 * WATCHED],
             figures_for: None,
+            start: [(0.0, 0.0, 0.0); WATCHED],
+            start_made: Quantities::default(),
         }
     }
 }

@@ -129,7 +129,7 @@ impl<const N: usize> Linear<N> {
 
     /// The quantity along a step, from the state's components along it (only those it uses,
     /// each made once for all the quantities that share `y`).
-    pub fn along(&self, y: &mut Components<'_, N>) -> Along {
+    pub fn along(&self, y: &Components<N>) -> Along {
         self.along_with(|k| *y.get(k))
     }
 
@@ -323,24 +323,26 @@ pub trait Dense<const N: usize> {
     fn jet(&self, t: f64) -> [SVector<f64, N>; 3];
     /// Component k of the state along the step.
     fn component(&self, k: usize) -> Along;
+    /// Every component along the step (one call for all: component k at place k).
+    fn components(&self) -> [Along; N] {
+        std::array::from_fn(|k| self.component(k))
+    }
 }
 
-/// The components of the state along one step, each made the first time it is needed.
-pub struct Components<'a, const N: usize> {
-    dense: &'a dyn Dense<N>,
-    made: [Option<Along>; N],
+/// The components of the state along one step, all made at once (for the quantities that
+/// share them).
+pub struct Components<const N: usize> {
+    all: [Along; N],
 }
 
-impl<'a, const N: usize> Components<'a, N> {
-    pub fn new(dense: &'a dyn Dense<N>) -> Self {
+impl<const N: usize> Components<N> {
+    pub fn new(dense: &dyn Dense<N>) -> Self {
         Self {
-            dense,
-            made: [None; N],
+            all: dense.components(),
         }
     }
-    pub fn get(&mut self, k: usize) -> &Along {
-        let dense = self.dense;
-        self.made[k].get_or_insert_with(|| dense.component(k))
+    pub fn get(&self, k: usize) -> &Along {
+        &self.all[k]
     }
 }
 
