@@ -6,7 +6,7 @@
 //! parameter corners and under ground inputs.
 
 use shorad_launch::model::{Inputs, Params};
-use shorad_launch::simulation::watch::{Summary, Watched, WATCHED};
+use shorad_launch::simulation::watch::{Summary, Watched};
 use shorad_launch::simulation::{Simulator, StepBounds};
 use shorad_launch::solver::extrema::Figure;
 

@@ -40,9 +40,9 @@ pub struct CoSimOptions {
     pub intermediate: Option<Box<dyn crate::model::IntermediateUpdate>>,
 }
 
-/// Refuses non-finite numbers produced by the model: the call is discarded (the importer may
-/// retry, e.g. with a smaller step) instead of returning OK with them.
-pub(crate) fn finite(what: &str, values: &[f64]) -> Result<()> {
+/// Whether every value is finite.
+#[inline]
+pub fn all_finite(values: &[f64]) -> bool {
     // v - v is 0 for a finite v and NaN otherwise: one subtraction and one addition a value,
     // in two independent sums (one vector register).
     #[allow(clippy::eq_op)] // the point: NaN for inf and NaN, 0 for every finite number
@@ -56,7 +56,13 @@ pub(crate) fn finite(what: &str, values: &[f64]) -> Result<()> {
         }
         sums[0] + sums[1] + rest
     };
-    if probe == 0.0 {
+    probe == 0.0
+}
+
+/// Refuses non-finite numbers produced by the model: the call is discarded (the importer may
+/// retry, e.g. with a smaller step) instead of returning OK with them.
+pub(crate) fn finite(what: &str, values: &[f64]) -> Result<()> {
+    if all_finite(values) {
         return Ok(());
     }
     match values.iter().position(|v| !v.is_finite()) {

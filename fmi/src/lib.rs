@@ -43,7 +43,7 @@ mod values;
 #[forbid(unsafe_code)]
 pub mod variable;
 
-pub use instance::{CoSimOptions, Instance, Rules};
+pub use instance::{all_finite, CoSimOptions, Instance, Rules};
 pub use logging::{Logger, LOG_CATEGORIES};
 pub use model::{
     from_bytes, to_bytes, AtEvents, EventLog, EventUpdate, Experiment, FmiError, FmiResult,

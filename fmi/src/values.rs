@@ -75,6 +75,9 @@ impl<M: Model> Instance<M> {
                 }
                 return Err(e);
             }
+            if M::CHECKS_READS {
+                return Ok(());
+            }
             return finite("value", values);
         }
         let time = self.time_reference();

@@ -183,8 +183,10 @@ impl fmi::Model for Launcher {
 
     /// The parts the references need (state, outputs, summary) are made once, then each
     /// value is read off them.
+    /// Every read is checked (each part where it is made, [`Launcher::read`]).
+    const CHECKS_READS: bool = true;
     fn get_float64s(&mut self, vrs: &[u32], values: &mut [f64]) -> FmiResult<()> {
-        Ok(self.read(vrs, values)?)
+        self.read(vrs, values)
     }
 
     /// The layer has checked the declared range.

@@ -6,6 +6,8 @@
 //! same references as one of the last two (a master's call at every point) skips the checks
 //! (its plan).
 
+use fmi::{FmiError, FmiResult};
+
 use super::variables::{Access, STATE_OF, VARIABLES};
 use super::Launcher;
 use crate::model::{Inputs, State};
@@ -208,11 +210,29 @@ impl Plan {
     }
 }
 
+/// `values` (of the references `vrs`) if every one is finite, else the refusal naming the
+/// first that is not.
+#[cold]
+fn only_finite(vrs: &[u32], values: &[f64]) -> FmiResult<()> {
+    let Some(i) = values.iter().position(|v| !v.is_finite()) else {
+        return Ok(());
+    };
+    let vr = vrs[i];
+    let name = VARIABLES.get(vr as usize).map_or("?", |v| v.name);
+    Err(FmiError::Discard(format!(
+        "{name} (value reference {vr}) = {} is not finite here",
+        values[i]
+    )))
+}
+
 /// What was made for the current point.
 #[derive(Clone, Debug)]
 pub(super) struct Point {
     /// The parts made (a mask of the constants above).
     made: u8,
+    /// The parts made with a value that is not finite (checked once, where a part is made;
+    /// a Float64 read of one of them checks its own values, and refuses them if one is).
+    bad: u8,
     /// Every Float64 value of the parts made, by value reference (over the span the fast
     /// read indexes; those past the table stay 0).
     values: [f64; SPAN],
@@ -228,6 +248,7 @@ impl Default for Point {
     fn default() -> Self {
         Self {
             made: 0,
+            bad: 0,
             values: [0.0; SPAN],
             bounds: StepBounds::default(),
             plans: [Plan::EMPTY, Plan::EMPTY],
@@ -239,6 +260,7 @@ impl Point {
     /// Forgets every part (the point moved, or something it depends on was set).
     pub(super) fn clear(&mut self) {
         self.made = 0;
+        self.bad = 0;
     }
 }
 
@@ -246,14 +268,25 @@ impl Launcher {
     /// The Float64 values of `vrs`: by the plan of an earlier Get of the same references if
     /// one is kept, else each checked to be a Float64 variable of the table on the way (one
     /// pass, [`Launcher::read_checked`]), which keeps a plan of them.
-    pub(super) fn read(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
+    ///
+    /// No read gives a value that is not finite (a wild state set in Model Exchange makes
+    /// such outputs): it is refused with Discard, naming the variable. The layer leaves this
+    /// check to the model (`CHECKS_READS`): each part is checked once, where it is made, and
+    /// only a read of a part made with such a value checks its own values.
+    pub(super) fn read(&mut self, vrs: &[u32], values: &mut [f64]) -> FmiResult<()> {
         if let Some(k) = self.point.plans.iter().position(|p| p.is_for(vrs)) {
             let parts = self.point.plans[k].parts;
             self.make(parts)?;
             self.point.plans[k].copy(&self.point.values, values);
+            if parts & self.point.bad != 0 {
+                return only_finite(vrs, values);
+            }
             return Ok(());
         }
         self.read_checked(vrs, values)?;
+        if self.point.bad != 0 {
+            only_finite(vrs, values)?;
+        }
         if (2..=PLAN_MAX).contains(&vrs.len()) {
             self.point.plans.swap(0, 1);
             self.point.plans[0] = Plan::new(vrs);
@@ -326,12 +359,18 @@ impl Launcher {
             return Ok(());
         }
         if missing & SETUP != 0 {
+            let mut finite = true;
             for &i in &SETUP_VRS {
-                self.point.values[i] = match VARIABLES[i].access {
+                let v = match VARIABLES[i].access {
                     Access::Param(get, _) => get(&self.params),
                     Access::Input(get, _) => get(&self.inputs),
                     _ => unreachable!("a setup variable is a parameter or an input"),
                 };
+                self.point.values[i] = v;
+                finite &= v.is_finite();
+            }
+            if !finite {
+                self.point.bad |= SETUP;
             }
         }
         if missing & SETUP == missing {
@@ -356,8 +395,10 @@ impl Launcher {
     }
 }
 
-/// Makes the parts `missing` (state, outputs, summary) of the point of `sim`.
+/// Makes the parts `missing` (state, outputs, summary) of the point of `sim`, and marks
+/// those made with a value that is not finite.
 #[inline(always)]
+#[allow(clippy::eq_op)] // v - v: NaN for inf and NaN, 0 for every finite number
 fn make_from(sim: &mut Simulator, inputs: &Inputs, point: &mut Point, missing: u8) {
     if missing & (STATE | OUTPUTS) != 0 {
         let x = if point.made & STATE != 0 {
@@ -367,14 +408,24 @@ fn make_from(sim: &mut Simulator, inputs: &Inputs, point: &mut Point, missing: u
             for (i, vr) in STATE_VR.iter().enumerate() {
                 point.values[*vr] = x[i];
             }
+            if !fmi::all_finite(x.as_slice()) {
+                point.bad |= STATE;
+            }
             x
         };
         if missing & OUTPUTS != 0 {
             let o = sim.outputs_with(&x, inputs);
+            // v - v is 0 for a finite v, NaN otherwise (as fmi::all_finite), on the way.
+            let mut probe = 0.0;
             for &i in &OUTPUT_VRS {
                 if let Access::Real(get) = VARIABLES[i].access {
-                    point.values[i] = get(&o);
+                    let v = get(&o);
+                    point.values[i] = v;
+                    probe += v - v;
                 }
+            }
+            if probe != 0.0 {
+                point.bad |= OUTPUTS;
             }
             for &i in &INTEGER_VRS {
                 if let Access::Integer(get) = VARIABLES[i].access {
@@ -386,7 +437,11 @@ fn make_from(sim: &mut Simulator, inputs: &Inputs, point: &mut Point, missing: u
     if missing & SUMMARY != 0 {
         // The figures the bounds hold moved only for the quantities written; the others'
         // values are those the last read copied (only this copies them).
-        if !sim.summary_figures_with(&mut point.bounds).is_empty() {
+        let (written, finite) = sim.summary_figures_with(&mut point.bounds);
+        if !finite {
+            point.bad |= SUMMARY;
+        }
+        if !written.is_empty() {
             let figures = point.bounds.figures();
             for &(vr, slot) in &SUMMARY_SLOTS {
                 point.values[vr] = figures[slot];

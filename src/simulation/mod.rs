@@ -243,10 +243,11 @@ impl Simulator {
     /// (the same dense output, evaluated there rather than through the state: the figures
     /// agree with `summary()`'s to rounding). For reads at many points inside one step (the
     /// deferred steps taken in first, as for a read: `take_in_deferred`). Returns the
-    /// quantities whose figures were written: at a later point inside the same step, from
-    /// the same records, only those the bounds leave to the point (the others' figures
-    /// stay as the last read left them).
-    pub fn summary_figures_with(&mut self, bounds: &mut StepBounds) -> Quantities {
+    /// quantities whose figures were written (at a later point inside the same step, from
+    /// the same records, only those the bounds leave to the point: the others' figures stay
+    /// as the last read left them), and whether every figure is finite (checked where
+    /// written; after figures that are not, the next read writes all of them again).
+    pub fn summary_figures_with(&mut self, bounds: &mut StepBounds) -> (Quantities, bool) {
         self.take_in_deferred();
         let summary = &self.summary;
         let (t0, t1) = self.solver.last_step();
@@ -263,10 +264,22 @@ impl Simulator {
                 let (f, dense) = (&self.watched, &self.solver);
                 summary.figures_along(f, dense, bounds, self.t, &mut exact, open);
             }
-            return written;
+            // Written: all of them, or the read's time (a settling time) and the figures of
+            // the quantities taken in on their polynomials.
+            let finite = if written == Quantities::ALL {
+                bounds.figures().iter().all(|v| v.is_finite())
+            } else {
+                let of = |k: usize| &bounds.figures()[3 * k..3 * k + 3];
+                self.t.is_finite() && open.iter().all(|k| of(k).iter().all(|v| v.is_finite()))
+            };
+            if !finite {
+                bounds.forget_figures();
+            }
+            return (written, finite);
         }
         bounds.set_figures(&self.summary());
-        Quantities::ALL
+        let finite = bounds.figures().iter().all(|v| v.is_finite());
+        (Quantities::ALL, finite)
     }
 
     /// Brings the records up to `t` inside the solver's last step (before it steps on, or at

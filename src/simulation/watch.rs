@@ -425,6 +425,11 @@ impl StepBounds {
         &self.figures
     }
 
+    /// Forgets which records the figures were made from: the next read writes all of them.
+    pub fn forget_figures(&mut self) {
+        self.figures_for = None;
+    }
+
     /// The figures `summary` gives, whole (a read outside a step).
     pub fn set_figures(&mut self, summary: &Summary) {
         summary.figures_into(&mut self.figures);
