@@ -61,7 +61,9 @@ fn assert_same(deferring: &Summary, eager: &Summary, what: &str) {
 
 /// A launch of 3000 points of 1 ms, the summary read at points of `reads` (one in
 /// `reads`, chosen at random; never at 0), with room for `room` kept entries, ground inputs
-/// changed if `inputs`. Returns how many reads compared.
+/// changed if `inputs`; the eager simulation reads the summary outputs there as an FMU does
+/// (so that its bounds settle quantities of the stretch that takes the step in). Returns
+/// how many reads compared.
 fn run(params: Params, rtol: f64, room: usize, reads: u64, inputs: bool, seed: u64) -> usize {
     let mut eager = Simulator::new(params, rtol, 0.0).expect("a valid launcher");
     let mut deferring = Simulator::new(params, rtol, 0.0).expect("a valid launcher");
@@ -76,8 +78,18 @@ fn run(params: Params, rtol: f64, room: usize, reads: u64, inputs: bool, seed: u
         let t = k as f64 * 1e-3;
         eager.advance_to(t).expect("the launch integrates");
         deferring.advance_to(t).expect("the launch integrates");
+        // The records as taken in (up to the end of the last step left), not brought up to
+        // now: what a stretch that skipped quantities left of them.
+        assert_same(
+            &deferring.checkpoint().summary,
+            &eager.checkpoint().summary,
+            &format!("records, room {room}, t = {t}"),
+        );
         if reads > 0 && seq.below(reads) == 0 {
             let what = format!("room {room}, t = {t}");
+            // A read inside the step makes its bounds: taking the step in as the solver
+            // leaves it then skips the quantities they settle.
+            eager.read_summary();
             // Through a copy (what is kept is taken into the copy's summary), then as a
             // read does (taken in place, the next step then taken in as it is left).
             assert_same(&deferring.clone().summary(), &eager.summary(), &what);

@@ -1,26 +1,25 @@
 //! The summary outputs read at a communication point inside a solver step: the route that
 //! settles quantities by their bounds over the step and takes the others in on their
-//! polynomials (`Simulator::summary_figures_with`) gives the records of the pass over the dense
+//! polynomials (`Simulator::read_summary`) gives the records of the pass over the dense
 //! output through the state (`Simulator::summary`) to rounding: peaks to 1e-12 of their size,
 //! their times and the settling times to 1e-9 s, at every point of launches in several
 //! parameter corners and under ground inputs.
 
 use shorad_launch::model::{Inputs, Params};
 use shorad_launch::simulation::watch::{Summary, Watched};
-use shorad_launch::simulation::{Simulator, StepBounds};
+use shorad_launch::simulation::Simulator;
 use shorad_launch::solver::extrema::Figure;
 
 fn compare(params: Params, inputs: Inputs, rtol: f64) -> usize {
     let mut sim = Simulator::new(params, rtol, 0.0).expect("a valid launcher");
     sim.set_inputs(inputs);
-    let mut bounds = StepBounds::default();
     let (mut points, mut worst) = (0, 0.0f64);
     for k in 1..=3000 {
         let t = k as f64 * 1e-3;
         sim.advance_to(t).expect("the launch integrates");
         let exact = sim.summary();
-        sim.summary_figures_with(&mut bounds);
-        let fast = bounds.figures();
+        sim.read_summary();
+        let fast = sim.summary_figures();
         for (k, (w, b)) in Watched::ALL.iter().zip(&exact.records).enumerate() {
             let figure = |f: Figure| fast[Summary::slot(*w, f)];
             let (peak, time, last_above) = (

@@ -12,7 +12,7 @@ use super::variables::{Access, STATE_OF, VARIABLES};
 use super::Launcher;
 use crate::model::{Inputs, State};
 use crate::simulation::watch::Summary;
-use crate::simulation::{Simulator, StepBounds};
+use crate::simulation::Simulator;
 
 /// The part of a point's values a Float64 variable belongs to (a bit of a mask).
 const SETUP: u8 = 1;
@@ -236,9 +236,6 @@ pub(super) struct Point {
     /// Every Float64 value of the parts made, by value reference (over the span the fast
     /// read indexes; those past the table stay 0).
     values: [f64; SPAN],
-    /// The watched quantities' bounds over the solver's last step (kept across points: one
-    /// step holds many).
-    bounds: StepBounds,
     /// The plans of the last two reads of different references, the newer first (kept
     /// across points and instances' states: the table they were checked against is fixed).
     plans: [Plan; 2],
@@ -250,7 +247,6 @@ impl Default for Point {
             made: 0,
             bad: 0,
             values: [0.0; SPAN],
-            bounds: StepBounds::default(),
             plans: [Plan::EMPTY, Plan::EMPTY],
         }
     }
@@ -437,12 +433,12 @@ fn make_from(sim: &mut Simulator, inputs: &Inputs, point: &mut Point, missing: u
     if missing & SUMMARY != 0 {
         // The figures the bounds hold moved only for the quantities written; the others'
         // values are those the last read copied (only this copies them).
-        let (written, finite) = sim.summary_figures_with(&mut point.bounds);
+        let (written, finite) = sim.read_summary();
         if !finite {
             point.bad |= SUMMARY;
         }
         if !written.is_empty() {
-            let figures = point.bounds.figures();
+            let figures = sim.summary_figures();
             for &(vr, slot) in &SUMMARY_SLOTS {
                 point.values[vr] = figures[slot];
             }

@@ -3,7 +3,7 @@
 //! stepping) and taken in when the summary is asked for, so that a launch whose summary
 //! nobody reads takes in none.
 
-use super::watch::{Functionals, Summary};
+use super::watch::{Functionals, Settled, Summary};
 use super::{segment, watch};
 use crate::model::{Inputs, Model, Phase, Piece, State, STATES};
 use crate::solver::extrema::Point;
@@ -107,7 +107,14 @@ impl Deferred {
                 Entry::Stretch { step, phase, piece } => {
                     let seg = segment(model, *phase, inputs, *piece);
                     let step = step.view();
-                    watch(summary, step, watched, &seg, step.point().0);
+                    watch(
+                        summary,
+                        step,
+                        watched,
+                        &seg,
+                        step.point().0,
+                        Settled::NOTHING,
+                    );
                 }
                 Entry::Restart { t, x, dx } => {
                     let p = Point {

@@ -21,7 +21,7 @@ use crate::solver::{
     Direction, EventFunctions, OdeSystem, SolverError, Stats, StepView, Tolerances, Tsit5,
 };
 use deferred::Deferred;
-use watch::{functionals, Functionals, Summary};
+use watch::{functionals, Functionals, Settled, Summary};
 pub use watch::{Quantities, StepBounds};
 
 /// The most solver steps one `advance_to` may take (a bound on its loop: at the default step
@@ -111,6 +111,10 @@ pub struct Simulator {
     /// has ([`fresh_id`]), new whenever they change, so that a reader's figures made from
     /// them are known to hold while it stands ([`StepBounds`]).
     records_id: u64,
+    /// The bounds of the watched quantities over the last step, made by the first read of
+    /// the summary inside it, with the figures the last read left ([`StepBounds`]); the
+    /// stretch that takes the step in then skips the quantities they settle.
+    reads: StepBounds,
     watched: Functionals,
     /// What the summary is still to take in, in order: the stretches of steps the solver
     /// has left and the points it restarted from (the records are those up to
@@ -187,6 +191,7 @@ impl Simulator {
             piece,
             summary,
             records_id: fresh_id(),
+            reads: StepBounds::default(),
             watched,
             deferred: Deferred::default(),
             summary_asked: false,
@@ -236,8 +241,8 @@ impl Simulator {
         summary
     }
 
-    /// The figures of `summary()` ([`Summary::figures_into`]) into the figures of `bounds`
-    /// ([`StepBounds::figures`]), which holds (or is given) the bounds of the watched
+    /// The figures of `summary()` ([`Summary::figures_into`]) into [`Simulator::summary_figures`],
+    /// with the bounds (made by the first read inside the last step) of the watched
     /// quantities over the last step and their polynomials along it: a quantity the bounds
     /// settle costs a comparison or two, and the others are taken in on their polynomials
     /// (the same dense output, evaluated there rather than through the state: the figures
@@ -247,9 +252,10 @@ impl Simulator {
     /// the same records, only those the bounds leave to the point: the others' figures stay
     /// as the last read left them), and whether every figure is finite (checked where
     /// written; after figures that are not, the next read writes all of them again).
-    pub fn summary_figures_with(&mut self, bounds: &mut StepBounds) -> (Quantities, bool) {
+    pub fn read_summary(&mut self) -> (Quantities, bool) {
         self.take_in_deferred();
         let summary = &self.summary;
+        let bounds = &mut self.reads;
         let (t0, t1) = self.solver.last_step();
         // Strictly inside a step (at its end the state and rate are the equations', which
         // the dense output's bounds do not cover exactly), from where the records stand.
@@ -277,24 +283,35 @@ impl Simulator {
             }
             return (written, finite);
         }
-        bounds.set_figures(&self.summary());
-        let finite = bounds.figures().iter().all(|v| v.is_finite());
+        let all = self.summary();
+        self.reads.set_figures(&all);
+        let finite = self.reads.figures().iter().all(|v| v.is_finite());
         (Quantities::ALL, finite)
+    }
+
+    /// The figures of the last read ([`Simulator::read_summary`]), each at its place
+    /// ([`Summary::slot`]).
+    pub fn summary_figures(&self) -> &[f64; 3 * watch::WATCHED] {
+        self.reads.figures()
     }
 
     /// Brings the records up to `t` inside the solver's last step (before it steps on, or at
     /// an event), in place, the deferred steps first.
     fn watch_to(&mut self, t: f64) {
         self.take_in();
+        // What the reads' bounds of this step settle for these records (nothing unless
+        // they are this step's, and the stretch ends inside it).
+        let (t0, t1) = self.solver.last_step();
+        let settled = if t <= t1 {
+            let key = (t0, t1, self.solver.stats().accepted, self.records_id);
+            self.reads.settled(key, self.records_id)
+        } else {
+            Settled::NOTHING
+        };
         self.records_id = fresh_id();
         let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
-        watch(
-            &mut self.summary,
-            self.solver.view(),
-            &self.watched,
-            &seg,
-            t,
-        );
+        let view = self.solver.view();
+        watch(&mut self.summary, view, &self.watched, &seg, t, settled);
     }
 
     /// The rest of the last step, as the solver leaves it: deferred where there is room,
@@ -316,7 +333,14 @@ impl Simulator {
     /// step, from its dense output.
     fn watch(&self, summary: &mut Summary, t: f64) {
         let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
-        watch(summary, self.solver.view(), &self.watched, &seg, t);
+        watch(
+            summary,
+            self.solver.view(),
+            &self.watched,
+            &seg,
+            t,
+            Settled::NOTHING,
+        );
     }
 
     /// Takes the current point into the summary (after a restart: the right limit of an
@@ -693,11 +717,17 @@ fn watch(
     watched: &Functionals,
     seg: &Segment,
     t: f64,
+    settled: Settled,
 ) {
     let from = summary.until;
     let (t0, t1) = step.last_step();
     let (t_point, y_point, dy_point) = step.point();
     if !(t > from && from >= t0 && t <= t1.max(t_point)) {
+        return;
+    }
+    if settled.take_in.is_empty() {
+        // The ends' jets are for the quantities taken in: with none, the settled ones alone.
+        summary.settle_to(settled, t);
         return;
     }
     // The ends: at the step's start and at the solver's point (its end, or an event that
@@ -724,6 +754,7 @@ fn watch(
             (t, &end[0], &end[1], &end[2]),
         ],
         &mut exact,
+        settled,
     );
 }
 

@@ -168,22 +168,44 @@ impl Summary {
     /// Takes in a stretch of a step whose dense output is `dense`, given (t, y, y', y'') at
     /// both ends, y' the one to count there (the equations' where known: at the step's ends
     /// and at an event, the left limit); `exact` evaluates the state's rate from the
-    /// equations.
+    /// equations. Of the quantities, `settled` says which the step's bounds settle for these
+    /// records ([`Settled`]): those the stretch leaves as they are are skipped, and those at
+    /// or above the band throughout have the stretch's end as their settling time, which is
+    /// what the stretch would give them.
     pub fn stretch(
         &mut self,
         f: &Functionals,
         dense: &dyn Dense<STATES>,
         ends: [(f64, &State, &State, &State); 2],
         exact: &mut dyn FnMut(f64, &State) -> State,
+        settled: Settled,
     ) {
+        let end = ends[1].0;
+        if !settled.above.is_empty() {
+            self.settle_to(settled, end);
+        }
+        let take_in = settled.take_in;
         for (k, w) in Watched::ALL.iter().enumerate() {
+            if !take_in.contains(k) {
+                continue;
+            }
             let [a, b] = ends.map(|(t, x, dx, ddx)| {
                 let (v, s) = f[k].value_slope(x, dx, ddx);
                 (t, v, s)
             });
             self.records[k].step(&f[k], w.track(), [a, b], dense, Known::default(), exact);
         }
-        self.until = ends[1].0;
+        self.until = end;
+    }
+
+    /// The records at `end` of the quantities `settled` settles by the bounds (those at or
+    /// above the band throughout settle there; the others not taken in stay): the end of
+    /// the stretch.
+    pub fn settle_to(&mut self, settled: Settled, end: f64) {
+        for k in settled.above.iter() {
+            self.records[k].last_above = end;
+        }
+        self.until = end;
     }
 
     /// The figures at `t` inside a step whose bounds of each |f| are `bounds`, from the
@@ -270,6 +292,23 @@ impl Summary {
                 .zip(&self.records)
                 .all(|(w, r)| r.is_valid(w.track(), self.until) && r.time >= -bound)
     }
+}
+
+/// What a stretch inside one step must do with each quantity: take it in on the dense output
+/// (`take_in`), or give it the stretch's end as its settling time (`above`: at or above the
+/// band throughout); the others keep their records.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Settled {
+    pub take_in: Quantities,
+    pub above: Quantities,
+}
+
+impl Settled {
+    /// Every quantity taken in (nothing known of the step).
+    pub const NOTHING: Settled = Settled {
+        take_in: Quantities::ALL,
+        above: Quantities(0),
+    };
 }
 
 /// The margin for the rounding of the dense output where a stretch evaluates it.
@@ -423,6 +462,22 @@ impl StepBounds {
     /// The figures of the last read (each at its place, [`Summary::slot`]).
     pub fn figures(&self) -> &[f64; 3 * WATCHED] {
         &self.figures
+    }
+
+    /// What the bounds settle of a stretch from where the records (version `id`) stand to a
+    /// time inside the step `key` (the bounds cover the whole step, so any stretch of it):
+    /// the quantities in none of the classification's sets keep their records, those at or
+    /// above the band throughout get the stretch's end as their settling time, and the
+    /// others are taken in ([`Summary::stretch`]). Nothing, unless the bounds are this step's
+    /// classified for these records.
+    pub fn settled(&self, key: StepKey, id: u64) -> Settled {
+        if self.key != Some(key) || self.settled_for != Some(id) {
+            return Settled::NOTHING;
+        }
+        Settled {
+            take_in: self.above_if.union(self.open),
+            above: self.above,
+        }
     }
 
     /// Forgets which records the figures were made from: the next read writes all of them.
