@@ -50,21 +50,28 @@ const fn taylor<const N: usize>(first: u32) -> [f64; N] {
 /// in any launch: the terms left out are below 2e-20 of the result there, so it is within an
 /// ulp or two of the library's), by the library beyond. The derivative after the exit takes
 /// the stand's pitch six times a step, where the library's general sincos costs about
-/// three times the series.
-/// Below 1/64 (the stand's pitch in a launch is a few milliradians) the series to x⁷ and x⁶
-/// leave out terms below 1e-19 of the result: a third of the work.
+/// three times the series. Nearer zero fewer terms do: to x¹¹ and x¹² below 1/4, to x⁷
+/// and x⁶ below 1/64, each leaving out terms below 1e-17 of the result.
+#[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     if x.abs() > 0.5 {
         return x.sin_cos();
     }
-    let z = x * x;
     if x.abs() <= 1.0 / 64.0 {
-        let s = SIN_TERMS[..4].iter().rev().fold(0.0, |acc, c| acc * z + c);
-        let c = COS_TERMS[..4].iter().rev().fold(0.0, |acc, c| acc * z + c);
-        return (x * s, c);
+        series::<4, 4>(x)
+    } else if x.abs() <= 0.25 {
+        series::<6, 7>(x)
+    } else {
+        series::<{ SIN_TERMS.len() }, { COS_TERMS.len() }>(x)
     }
-    let s = SIN_TERMS.iter().rev().fold(0.0, |acc, c| acc * z + c);
-    let c = COS_TERMS.iter().rev().fold(0.0, |acc, c| acc * z + c);
+}
+
+/// (sin x, cos x) from the first S and C terms of their series.
+#[inline(always)]
+fn series<const S: usize, const C: usize>(x: f64) -> (f64, f64) {
+    let z = x * x;
+    let s = SIN_TERMS[..S].iter().rev().fold(0.0, |acc, c| acc * z + c);
+    let c = COS_TERMS[..C].iter().rev().fold(0.0, |acc, c| acc * z + c);
     (x * s, c)
 }
 
@@ -145,8 +152,8 @@ mod tests {
     #[test]
     fn the_series_sine_and_cosine_are_the_librarys_to_two_ulps() {
         // Against the library's sin and cos (an independent implementation), on a fine grid
-        // of the series' range and across both of its edges (the short series below 1/64, the
-        // long one to 1/2).
+        // of the series' range and across each of its edges (the shortest series below 1/64,
+        // the middle one to 1/4, the longest to 1/2, the library beyond).
         for i in -60_000..=60_000 {
             let x = i as f64 * 1e-5;
             let (s, c) = super::sin_cos(x);
