@@ -15,7 +15,7 @@ fn guid_of(table: &[Variable]) -> String {
 }
 
 /// The GUID of the table as shipped. Changing it is deliberate: the variable table changed.
-const PINNED: &str = "{9513f0d3-13eb-049a-b8c8-9ffb60ec9a7b}";
+const PINNED: &str = "{d7fb93ff-c691-be7a-daa5-f03948bbf73b}";
 
 fn is_guid(s: &str) -> bool {
     let b = s.as_bytes();

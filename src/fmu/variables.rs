@@ -199,14 +199,11 @@ const OUTPUTS: &[Variable] = &[
     out("motor.thrust", "N",      |o| o.thrust,      "current booster thrust"),
     out("legs.F1",      "N",      |o| o.leg_f1,      "ground reaction under the front leg, positive up, static load included").on(LEG1),
     out("legs.F2",      "N",      |o| o.leg_f2,      "ground reaction under the rear leg, positive up, static load included").on(LEG2),
-    row(Causality::Output, Variability::Discrete, "", Access::Integer(|o| o.phase as i32), "missile.phase", "0 held on the stop, 1 moving in the tube, 2 left the tube").range(0.0, 2.0),
     event("missile.tRelease", "s",     |o| o.release_time,   "time the missile left its stop (0 until then)"),
     event("missile.tExit",    "s",     |o| o.exit.time,      "exit time from the tube (0 until exit)"),
     event("missile.vExit",    "m/s",   |o| o.exit.speed,     "exit speed along the tube (0 until exit)"),
     event("sight.phiExit",    "rad",   |o| o.exit.sight_phi, "sight angle at the exit instant, the launch disturbance (0 until exit)"),
     event("sight.wExit",      "rad/s", |o| o.exit.sight_w,   "sight rate at the exit instant (0 until exit)"),
-    local("der(missile.x)", "m/s",  |o| o.der_missile_x, "time derivative of the state missile.x (zero while held and after exit)").on(&["missile.v"]).der("missile.x"),
-    local("der(missile.v)", "m/s2", |o| o.der_missile_v, "time derivative of the state missile.v (zero while held and after exit)").on(ALL).der("missile.v"),
     out("sensor.aAlong",  "m/s2", |o| o.sensor_along,  "virtual accelerometer at (sensor.along, sensor.across) on the stand: specific force along the stand's x axis, zeroed at rest").on(ALL),
     out("sensor.aAcross", "m/s2", |o| o.sensor_across, "virtual accelerometer: specific force along the stand's up axis, zeroed at rest").on(ALL),
     watch("stand.yMax", "m", W::StandY, Peak, "largest |stand.y| so far, on the continuous trajectory"),
@@ -232,6 +229,11 @@ const OUTPUTS: &[Variable] = &[
     watch("stand.phiSettle", "s", W::StandPhi, Settle, "5 % settling time of stand.phi: the last time |stand.phi| was at or above 5 % of its peak (the current time while it still is)"),
     watch("sight.phiSettle", "s", W::SightPhi, Settle, "5 % settling time of sight.phi: the last time |sight.phi| was at or above 5 % of its peak (the current time while it still is)"),
     watch("stand.aSettle", "s", W::StandA, Settle, "5 % settling time of stand.a: the last time |stand.a| was at or above 5 % of its peak (the current time while it still is)"),
+    // Last, the Int32 output and the locals: the Real outputs are one block of value
+    // references, which a read of all of them copies in one piece.
+    row(Causality::Output, Variability::Discrete, "", Access::Integer(|o| o.phase as i32), "missile.phase", "0 held on the stop, 1 moving in the tube, 2 left the tube").range(0.0, 2.0),
+    local("der(missile.x)", "m/s",  |o| o.der_missile_x, "time derivative of the state missile.x (zero while held and after exit)").on(&["missile.v"]).der("missile.x"),
+    local("der(missile.v)", "m/s2", |o| o.der_missile_v, "time derivative of the state missile.v (zero while held and after exit)").on(ALL).der("missile.v"),
 ];
 
 const fn parameter(p: &ParamSpec) -> Variable {
