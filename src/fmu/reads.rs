@@ -119,7 +119,7 @@ static INTEGER_VRS: [usize; INTEGERS] = {
     out
 };
 /// Each summary output's value reference and its place among the summary's figures.
-static SUMMARY_SLOTS: [(usize, usize); count(SUMMARY)] = {
+const SUMMARY_SLOTS: [(usize, usize); count(SUMMARY)] = {
     let vrs: [usize; count(SUMMARY)] = members(SUMMARY);
     let mut slots = [(0, 0); count(SUMMARY)];
     let mut k = 0;
@@ -130,6 +130,45 @@ static SUMMARY_SLOTS: [(usize, usize); count(SUMMARY)] = {
         k += 1;
     }
     slots
+};
+
+/// Whether the summary outputs `k` and `k + 1` are neighbours both as value references and
+/// among the figures (a peak and its time): copied as one pair.
+const fn pairs_at(k: usize) -> bool {
+    let n = SUMMARY_SLOTS.len();
+    k + 1 < n
+        && SUMMARY_SLOTS[k + 1].0 == SUMMARY_SLOTS[k].0 + 1
+        && SUMMARY_SLOTS[k + 1].1 == SUMMARY_SLOTS[k].1 + 1
+}
+
+/// [`SUMMARY_SLOTS`] walked in order as pairs ([`pairs_at`]) and singles: how many of each,
+/// and, into `out` if given, (value reference, place among the figures) of the first of each
+/// pair (pairs first, then the singles).
+const fn walk(mut out: Option<&mut [(usize, usize)]>, pairs: usize) -> (usize, usize) {
+    let (mut p, mut q, mut k) = (0, 0, 0);
+    while k < SUMMARY_SLOTS.len() {
+        let pair = pairs_at(k);
+        let at = if pair { p } else { pairs + q };
+        if let Some(out) = &mut out {
+            out[at] = SUMMARY_SLOTS[k];
+        }
+        if pair {
+            p += 1;
+            k += 2;
+        } else {
+            q += 1;
+            k += 1;
+        }
+    }
+    (p, q)
+}
+const PAIRS: usize = walk(None, 0).0;
+
+/// [`SUMMARY_SLOTS`] as pairs (each copied as two neighbours), then singles.
+static SUMMARY_COPIES: [(usize, usize); PAIRS + walk(None, 0).1] = {
+    let mut out = [(0, 0); PAIRS + walk(None, 0).1];
+    walk(Some(&mut out), PAIRS);
+    out
 };
 
 /// The most references a read plan holds (a read of more is checked each time).
@@ -439,7 +478,11 @@ fn make_from(sim: &mut Simulator, inputs: &Inputs, point: &mut Point, missing: u
         }
         if !written.is_empty() {
             let figures = sim.summary_figures();
-            for &(vr, slot) in &SUMMARY_SLOTS {
+            let (pairs, singles) = SUMMARY_COPIES.split_at(PAIRS);
+            for &(vr, slot) in pairs {
+                point.values[vr..vr + 2].copy_from_slice(&figures[slot..slot + 2]);
+            }
+            for &(vr, slot) in singles {
                 point.values[vr] = figures[slot];
             }
         }
