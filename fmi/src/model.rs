@@ -244,17 +244,17 @@ pub trait Model: Clone + 'static {
     fn new() -> Self;
 
     fn get_float64(&mut self, vr: u32) -> FmiResult<f64>;
+    /// Whether `get_float64s` itself refuses, with Discard, every call that would give a
+    /// value that is not finite, so that the layer does not check the values again (a model
+    /// that makes its outputs in parts can check each part once, where it is made). By
+    /// default not: the layer checks every value a read gives.
+    const CHECKS_READS: bool = false;
     /// The values of several variables at once, the references not yet checked: the model
     /// refuses (with an error of its own) a call with any reference that is not one of its
     /// Float64 variables, and the layer then names the first such reference and what it is.
     /// A model that makes what its outputs need in parts can make each part once here, and
     /// check each reference in the same pass. By default, each reference is checked against
     /// the table and read with `get_float64`.
-    /// Whether `get_float64s` itself refuses, with Discard, every call that would give a
-    /// value that is not finite, so that the layer does not check the values again (a model
-    /// that makes its outputs in parts can check each part once, where it is made). By
-    /// default not: the layer checks every value a read gives.
-    const CHECKS_READS: bool = false;
     fn get_float64s(&mut self, vrs: &[u32], values: &mut [f64]) -> FmiResult<()> {
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
             match Self::variables().get(*vr as usize) {

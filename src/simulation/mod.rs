@@ -300,14 +300,11 @@ impl Simulator {
     fn watch_to(&mut self, t: f64) {
         self.take_in();
         // What the reads' bounds of this step settle for these records (nothing unless
-        // they are this step's, and the stretch ends inside it).
+        // they are this step's; `watch` takes them only for a stretch whose end is the
+        // dense output's).
         let (t0, t1) = self.solver.last_step();
-        let settled = if t <= t1 {
-            let key = (t0, t1, self.solver.stats().accepted, self.records_id);
-            self.reads.settled(key, self.records_id)
-        } else {
-            Settled::NOTHING
-        };
+        let key = (t0, t1, self.solver.stats().accepted, self.records_id);
+        let settled = self.reads.settled(key, self.records_id);
         self.records_id = fresh_id();
         let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
         let view = self.solver.view();
@@ -725,6 +722,16 @@ fn watch(
     if !(t > from && from >= t0 && t <= t1.max(t_point)) {
         return;
     }
+    // The bounds are the dense output's over the step: they settle a stretch whose end is
+    // inside the step or the step's end (where the dense output meets the equations' state
+    // and rate), not one that ends at an event that cut the step short, where the rate
+    // counted is the equations' there and the dense output's slope is not (found by a cold
+    // review: stand.a's differ by up to 3e-2 of its band there).
+    let settled = if ends_on_dense(t, t_point, t1) {
+        settled
+    } else {
+        Settled::NOTHING
+    };
     if settled.take_in.is_empty() {
         // The ends' jets are for the quantities taken in: with none, the settled ones alone.
         summary.settle_to(settled, t);
@@ -758,6 +765,14 @@ fn watch(
     );
 }
 
+/// Whether a stretch to `t` of a step that ends at `t1`, the solver standing at `t_point`,
+/// ends where the dense output is what counts: inside the step (interpolated there), or at
+/// the step's own end; not at an event the step was cut short to (t = t_point < t1), nor
+/// beyond the step.
+fn ends_on_dense(t: f64, t_point: f64, t1: f64) -> bool {
+    t < t_point.min(t1) || (t == t1 && t_point == t1)
+}
+
 /// A number that no earlier call returned, in this process: the version of a simulator's
 /// records (`Simulator::records_id`).
 fn fresh_id() -> u64 {
@@ -775,4 +790,31 @@ pub enum Advance {
     Event(f64),
     /// Where `on_step` asked to stop.
     Requested(f64),
+}
+
+#[cfg(test)]
+mod tests {
+    use super::ends_on_dense;
+
+    /// The bounds settle stretches that end inside the step or at its end, not one that
+    /// ends at an event the step was cut short to, nor one past the step.
+    #[test]
+    fn a_stretch_ends_on_the_dense_output_inside_the_step_or_at_its_end() {
+        let (t1, te) = (0.01, 0.006);
+        assert!(
+            ends_on_dense(0.004, t1, t1),
+            "inside, the solver at the end"
+        );
+        assert!(ends_on_dense(t1, t1, t1), "at the step's end");
+        assert!(ends_on_dense(0.004, te, t1), "inside, before an event");
+        assert!(
+            !ends_on_dense(te, te, t1),
+            "at the event that cut the step short"
+        );
+        assert!(!ends_on_dense(0.012, 0.012, t1), "past the step");
+        assert!(
+            !ends_on_dense(0.012, t1, t1),
+            "past the step, the solver at its end"
+        );
+    }
 }
