@@ -261,6 +261,10 @@ impl Simulator {
         // the dense output's bounds do not cover exactly), from where the records stand.
         if t1 > t0 && self.t > summary.until && summary.until >= t0 && self.t < self.solver.t() {
             let key = (t0, t1, self.solver.stats().accepted, self.records_id);
+            // The common read: the same step and records as the last, nothing open.
+            if let Some(written) = bounds.settle_at(key, self.records_id, self.t) {
+                return (written, self.t.is_finite());
+            }
             bounds.for_step(key, &self.watched, &self.solver);
             bounds.classify(summary, self.records_id);
             let (written, open) = summary.figures_by_bounds(self.records_id, bounds, self.t);

@@ -400,6 +400,23 @@ pub struct StepBounds {
 }
 
 impl StepBounds {
+    /// A read at `t` inside the step `key`, from the records `id`, after a read of the same
+    /// step and records, where the bounds leave no quantity open, not even at some point
+    /// (none in `above_if` or `open`): the settling times of those at or above the band
+    /// throughout become `t`, the other figures stay; returns those quantities (the figures
+    /// written). None, and nothing written, otherwise.
+    #[inline]
+    pub fn settle_at(&mut self, key: StepKey, id: u64, t: f64) -> Option<Quantities> {
+        let same = self.key == Some(key) && self.figures_for == Some(id);
+        if !same || !self.above_if.union(self.open).is_empty() {
+            return None;
+        }
+        for k in self.above.iter() {
+            self.figures[Summary::slot(Watched::ALL[k], Figure::Settle)] = t;
+        }
+        Some(self.above)
+    }
+
     /// The bounds for the step `key` of `dense` under functionals `f`, made if not held.
     #[inline]
     pub fn for_step(&mut self, key: StepKey, f: &Functionals, dense: &dyn Dense<STATES>) {
