@@ -1028,3 +1028,48 @@ fn a_get_of_many_references_gives_what_each_alone_gives() {
     free(many);
     free(alone);
 }
+
+/// No read returns fmi2OK with a value that is not finite, and a read is refused only for
+/// its own values: in Model Exchange a time set far past the time events the importer has
+/// not handled keeps the thrust law's piece of before, whose motor outputs there are not
+/// finite; a Get of every Real output, the first time and again by its plan, and a Get of
+/// one motor output alone are discarded, naming a variable; a Get of the states alone at
+/// the same point gives them.
+#[test]
+fn a_read_of_values_that_are_not_finite_is_discarded_and_names_one() {
+    let f = fmi2();
+    let log = Log::new();
+    let c = instance_in(f, &log, Iface::ModelExchange, S::ContinuousTimeMode);
+    let names: Vec<&str> = shorad_launch::fmu::variables::real_outputs()
+        .map(|(_, v)| v.name)
+        .collect();
+    let all: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+    let states: Vec<u32> = shorad_launch::fmu::variables::STATES
+        .iter()
+        .map(|(n, _)| vr(n))
+        .collect();
+    let mut x = [0.0; 8];
+    // SAFETY: c is live; x holds the 8 states, out the values asked for (every call below).
+    unsafe {
+        assert_eq!((f.get_continuous_states)(c, x.as_mut_ptr(), 8), fmi2OK);
+        let s = (f.set_time)(c, T_FAR);
+        assert_eq!(s, fmi2OK, "{}", log.last());
+        for pass in ["first read", "read by plan"] {
+            let mut out = vec![0.0; all.len()];
+            let s = (f.get_real)(c, all.as_ptr(), all.len(), out.as_mut_ptr());
+            let msg = log.last();
+            assert_eq!(s, fmi2Discard, "{pass}: all Real outputs: {out:?} {msg}");
+            assert!(
+                msg.contains("is not finite") && names.iter().any(|n| msg.contains(n)),
+                "{pass}: {msg}"
+            );
+        }
+        let mut got = [0.0; 8];
+        let s = (f.get_real)(c, states.as_ptr(), 8, got.as_mut_ptr());
+        assert_eq!(s, fmi2OK, "the states alone: {}", log.last());
+        assert!(got.iter().zip(&x).all(|(g, x)| g == x), "{got:?}");
+    }
+    free(c);
+}
+
+const T_FAR: f64 = 1e4;

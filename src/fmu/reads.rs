@@ -433,7 +433,6 @@ impl Launcher {
 /// Makes the parts `missing` (state, outputs, summary) of the point of `sim`, and marks
 /// those made with a value that is not finite.
 #[inline(always)]
-#[allow(clippy::eq_op)] // v - v: NaN for inf and NaN, 0 for every finite number
 fn make_from(sim: &mut Simulator, inputs: &Inputs, point: &mut Point, missing: u8) {
     if missing & (STATE | OUTPUTS) != 0 {
         let x = if point.made & STATE != 0 {
@@ -450,16 +449,14 @@ fn make_from(sim: &mut Simulator, inputs: &Inputs, point: &mut Point, missing: u
         };
         if missing & OUTPUTS != 0 {
             let o = sim.outputs_with(&x, inputs);
-            // v - v is 0 for a finite v, NaN otherwise (as fmi::all_finite), on the way.
-            let mut probe = 0.0;
-            for &i in &OUTPUT_VRS {
+            let mut made = [0.0; OUTPUT_VRS.len()];
+            for (&i, v) in OUTPUT_VRS.iter().zip(&mut made) {
                 if let Access::Real(get) = VARIABLES[i].access {
-                    let v = get(&o);
-                    point.values[i] = v;
-                    probe += v - v;
+                    *v = get(&o);
+                    point.values[i] = *v;
                 }
             }
-            if probe != 0.0 {
+            if !fmi::all_finite(&made) {
                 point.bad |= OUTPUTS;
             }
             for &i in &INTEGER_VRS {
