@@ -266,7 +266,6 @@ struct Coverage {
     finite_checked: u64,
     wild_values: u64,
     wild_nonfinite: u64,
-    wild_examples: Vec<String>,
     slowest: (Duration, &'static str),
 }
 
@@ -319,14 +318,17 @@ impl Fuzz<'_> {
         self.cov.finite_checked += values.len() as u64;
     }
 
-    /// Values of an fmi2OK call on a launch the shadow does not call tame.
+    /// Values of an fmi2OK call on a launch the shadow does not call tame: their statuses
+    /// depend on the numbers, but no fmi2OK gives a value that is not finite.
     fn wild(&mut self, what: &str, values: &[f64]) {
         self.cov.wild_values += values.len() as u64;
         let bad = values.iter().filter(|v| !v.is_finite()).count() as u64;
         self.cov.wild_nonfinite += bad;
-        if bad > 0 && self.cov.wild_examples.len() < 4 {
-            self.cov.wild_examples.push(format!("{what} = {values:?}"));
-        }
+        assert!(
+            bad == 0,
+            "iteration {}: {what} returned fmi2OK with non-finite values {values:?}",
+            self.n
+        );
     }
 
     fn check(&mut self, function: &'static str, k: usize, expect: Expect, got: fmi2Status) {
@@ -1374,12 +1376,6 @@ fn random_call_sequences_get_the_status_the_shadow_model_expects() {
         "  statuses predicted exactly: {}; value-dependent: {} (of which {} took the failure branch: {} discarded steps or non-finite derivatives of wild launches, {} decodable mutants accepted); finite values checked after fmi2OK: {}; values of wild launches: {} ({} non-finite); slowest call {:?} ({}), limit {limit_ms} ms",
         cov.exact, cov.numeric, cov.numeric_failures, cov.numeric_failures - cov.mutants_accepted, cov.mutants_accepted, cov.finite_checked, cov.wild_values, cov.wild_nonfinite, cov.slowest.0, cov.slowest.1
     );
-    if !cov.wild_examples.is_empty() {
-        println!(
-            "  non-finite values with fmi2OK on wild launches, e.g. {:?}",
-            cov.wild_examples
-        );
-    }
     // Every function of both interfaces was called, and each got fmi2OK somewhere, except
     // those this FMU never answers with fmi2OK.
     for function in &functions {
