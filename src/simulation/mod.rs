@@ -262,12 +262,12 @@ impl Simulator {
         if t1 > t0 && self.t > summary.until && summary.until >= t0 && self.t < self.solver.t() {
             let key = (t0, t1, self.solver.stats().accepted, self.records_id);
             // The common read: the same step and records as the last, nothing open.
-            if let Some(written) = bounds.settle_at(key, self.records_id, self.t) {
+            if let Some(written) = bounds.settle_at(key, self.t) {
                 return (written, self.t.is_finite());
             }
             bounds.for_step(key, &self.watched, &self.solver);
-            bounds.classify(summary, self.records_id);
-            let (written, open) = summary.figures_by_bounds(self.records_id, bounds, self.t);
+            bounds.classify(summary);
+            let (written, open) = summary.figures_by_bounds(bounds, self.t);
             if !open.is_empty() {
                 let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
                 let mut exact = |t: f64, y: &State| seg.rhs(t, y);
@@ -277,7 +277,7 @@ impl Simulator {
             // Written: all of them, or the read's time (a settling time) and the figures of
             // the quantities taken in on their polynomials.
             let finite = if written == Quantities::ALL {
-                bounds.figures().iter().all(|v| v.is_finite())
+                bounds.figures_finite()
             } else {
                 let of = |k: usize| &bounds.figures()[3 * k..3 * k + 3];
                 self.t.is_finite() && open.iter().all(|k| of(k).iter().all(|v| v.is_finite()))
@@ -289,8 +289,7 @@ impl Simulator {
         }
         let all = self.summary();
         self.reads.set_figures(&all);
-        let finite = self.reads.figures().iter().all(|v| v.is_finite());
-        (Quantities::ALL, finite)
+        (Quantities::ALL, self.reads.figures_finite())
     }
 
     /// The figures of the last read ([`Simulator::read_summary`]), each at its place
@@ -308,7 +307,7 @@ impl Simulator {
         // dense output's).
         let (t0, t1) = self.solver.last_step();
         let key = (t0, t1, self.solver.stats().accepted, self.records_id);
-        let settled = self.reads.settled(key, self.records_id);
+        let settled = self.reads.settled(key);
         self.records_id = fresh_id();
         let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
         let view = self.solver.view();

@@ -181,9 +181,7 @@ impl Summary {
         settled: Settled,
     ) {
         let end = ends[1].0;
-        if !settled.above.is_empty() {
-            self.settle_to(settled, end);
-        }
+        self.settle_to(settled, end);
         let take_in = settled.take_in;
         for (k, w) in Watched::ALL.iter().enumerate() {
             if !take_in.contains(k) {
@@ -195,7 +193,6 @@ impl Summary {
             });
             self.records[k].step(&f[k], w.track(), [a, b], dense, Known::default(), exact);
         }
-        self.until = end;
     }
 
     /// The records at `end` of the quantities `settled` settles by the bounds (those at or
@@ -209,8 +206,8 @@ impl Summary {
     }
 
     /// The figures at `t` inside a step whose bounds of each |f| are `bounds`, from the
-    /// records at the step's start (these, whose version is `id`; `bounds` classified for
-    /// them, [`StepBounds::classify`]), for the quantities whose records the bounds settle:
+    /// records at the step's start (these; `bounds` classified for them,
+    /// [`StepBounds::classify`]), for the quantities whose records the bounds settle:
     /// below 0.99 of its peak throughout, a quantity neither sets a peak nor (a uses-rate one)
     /// calls for the exact rate (and one whose settling is not tracked keeps its records);
     /// inside the band throughout, a settling time stays; outside it throughout, the settling
@@ -223,25 +220,18 @@ impl Summary {
     /// bounds leave open, to be taken in by `figures_along` on their polynomials along the
     /// step (`bounds.along`), the ends the polynomials' values and slopes (a read inside a
     /// step needs no state or rate there). The records stay as they are.
-    pub fn figures_by_bounds(
-        &self,
-        id: u64,
-        bounds: &mut StepBounds,
-        t: f64,
-    ) -> (Quantities, Quantities) {
+    pub fn figures_by_bounds(&self, bounds: &mut StepBounds, t: f64) -> (Quantities, Quantities) {
         let moving = bounds.above.union(bounds.above_if).union(bounds.open);
-        let written = if bounds.figures_for == Some(id) {
+        let written = if bounds.figures_whole {
             moving
         } else {
             self.figures_into(&mut bounds.figures);
-            bounds.figures_for = Some(id);
+            bounds.figures_whole = true;
             Quantities::ALL
         };
         let settle = |k: usize| Self::slot(Watched::ALL[k], Figure::Settle);
         let mut open = bounds.open;
-        for k in bounds.above.iter() {
-            bounds.figures[settle(k)] = t;
-        }
+        bounds.settle_above(t);
         for k in bounds.above_if.iter() {
             // Above the band at t by the value there, less its margin; open otherwise.
             if bounds.along[k].value(t).abs() - MARGIN * bounds.abs[k].1 >= bounds.band[k] {
@@ -375,7 +365,7 @@ pub struct StepBounds {
     pub along: [Along; WATCHED],
     roots: [Roots; WATCHED],
     /// What the bounds settle of the records at a read inside the step, for records with the
-    /// peaks `settled_for` at the step's start (all it depends on; the peak, and so the
+    /// peaks at the step's start, if `classified` (all it depends on; the peak, and so the
     /// band, stays below 0.99 of the peak): a quantity in none of the sets keeps its records
     /// (it settles and lies inside the band throughout, or it does not settle,
     /// [`Watched::settles`]); `above`, at or above the band throughout (the settling
@@ -386,12 +376,12 @@ pub struct StepBounds {
     above_if: Quantities,
     open: Quantities,
     band: [f64; WATCHED],
-    settled_for: Option<u64>,
-    /// The figures the last read left ([`Summary::figures_by_bounds`]), and the version of
-    /// the records they were made from under the present classification (none once the
-    /// bounds are made or classified again, or after a read outside a step).
+    classified: bool,
+    /// The figures the last read left ([`Summary::figures_by_bounds`]), and whether all of
+    /// them were made under the present classification (not once the bounds are made or
+    /// classified again, nor after a read outside a step or of figures not all finite).
     figures: [f64; 3 * WATCHED],
-    figures_for: Option<u64>,
+    figures_whole: bool,
     /// Each open quantity's (t, f, f') where the records end, for the quantities in
     /// `start_made` (made by the first read that takes one in, for the classification's
     /// records).
@@ -400,21 +390,26 @@ pub struct StepBounds {
 }
 
 impl StepBounds {
-    /// A read at `t` inside the step `key`, from the records `id`, after a read of the same
+    /// A read at `t` inside the step `key` (its records included) after a read of the same
     /// step and records, where the bounds leave no quantity open, not even at some point
     /// (none in `above_if` or `open`): the settling times of those at or above the band
     /// throughout become `t`, the other figures stay; returns those quantities (the figures
     /// written). None, and nothing written, otherwise.
     #[inline]
-    pub fn settle_at(&mut self, key: StepKey, id: u64, t: f64) -> Option<Quantities> {
-        let same = self.key == Some(key) && self.figures_for == Some(id);
+    pub fn settle_at(&mut self, key: StepKey, t: f64) -> Option<Quantities> {
+        let same = self.key == Some(key) && self.figures_whole;
         if !same || !self.above_if.union(self.open).is_empty() {
             return None;
         }
+        self.settle_above(t);
+        Some(self.above)
+    }
+
+    /// The settling times of the quantities at or above the band throughout become `t`.
+    fn settle_above(&mut self, t: f64) {
         for k in self.above.iter() {
             self.figures[Summary::slot(Watched::ALL[k], Figure::Settle)] = t;
         }
-        Some(self.above)
     }
 
     /// The bounds for the step `key` of `dense` under functionals `f`, made if not held.
@@ -434,21 +429,21 @@ impl StepBounds {
         }
         self.key = Some(key);
         self.roots = [Roots::default(); WATCHED];
-        self.settled_for = None;
-        self.figures_for = None;
+        self.classified = false;
+        self.figures_whole = false;
     }
 
     /// Classifies each quantity for reads inside the step from the records `start` at its
-    /// start ([`Summary::figures_by_bounds`]), whose version is `id`, unless done for
-    /// these records.
+    /// start ([`Summary::figures_by_bounds`]), unless done since the bounds were made (for
+    /// the step and records of their key).
     #[inline]
-    pub fn classify(&mut self, start: &Summary, id: u64) {
-        if self.settled_for != Some(id) {
-            self.classify_for(start, id);
+    pub fn classify(&mut self, start: &Summary) {
+        if !self.classified {
+            self.classify_for(start);
         }
     }
 
-    fn classify_for(&mut self, start: &Summary, id: u64) {
+    fn classify_for(&mut self, start: &Summary) {
         (self.above, self.above_if, self.open) = Default::default();
         for (k, r) in start.records.iter().enumerate() {
             let band = SETTLING_SHARE * r.peak.abs();
@@ -471,8 +466,8 @@ impl StepBounds {
                 self.band[k] = band * (1.0 + MARGIN);
             }
         }
-        self.settled_for = Some(id);
-        self.figures_for = None;
+        self.classified = true;
+        self.figures_whole = false;
         self.start_made = Quantities::default();
     }
 
@@ -481,14 +476,19 @@ impl StepBounds {
         &self.figures
     }
 
-    /// What the bounds settle of a stretch from where the records (version `id`) stand to a
-    /// time inside the step `key` (the bounds cover the whole step, so any stretch of it):
+    /// Whether every figure held is finite.
+    pub fn figures_finite(&self) -> bool {
+        self.figures.iter().all(|v| v.is_finite())
+    }
+
+    /// What the bounds settle of a stretch from where the records stand to a time inside the
+    /// step `key` (its records included; the bounds cover the whole step, so any stretch of it):
     /// the quantities in none of the classification's sets keep their records, those at or
     /// above the band throughout get the stretch's end as their settling time, and the
     /// others are taken in ([`Summary::stretch`]). Nothing, unless the bounds are this step's
     /// classified for these records.
-    pub fn settled(&self, key: StepKey, id: u64) -> Settled {
-        if self.key != Some(key) || self.settled_for != Some(id) {
+    pub fn settled(&self, key: StepKey) -> Settled {
+        if self.key != Some(key) || !self.classified {
             return Settled::NOTHING;
         }
         Settled {
@@ -499,13 +499,13 @@ impl StepBounds {
 
     /// Forgets which records the figures were made from: the next read writes all of them.
     pub fn forget_figures(&mut self) {
-        self.figures_for = None;
+        self.figures_whole = false;
     }
 
     /// The figures `summary` gives, whole (a read outside a step).
     pub fn set_figures(&mut self, summary: &Summary) {
         summary.figures_into(&mut self.figures);
-        self.figures_for = None;
+        self.figures_whole = false;
     }
 }
 
@@ -521,9 +521,9 @@ impl Default for StepBounds {
             above_if: Quantities::default(),
             open: Quantities::default(),
             band: [0.0; WATCHED],
-            settled_for: None,
+            classified: false,
             figures: [0.0; 3 * WATCHED],
-            figures_for: None,
+            figures_whole: false,
             start: [(0.0, 0.0, 0.0); WATCHED],
             start_made: Quantities::default(),
         }
