@@ -112,7 +112,7 @@ impl Outputs {
 
 impl Model {
     /// The outputs at (t, x) in `phase`; `exit` holds the exit values once the missile has left.
-    #[inline]
+    #[inline(always)]
     pub fn outputs(
         &self,
         t: impl Into<Instant>,

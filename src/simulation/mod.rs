@@ -21,7 +21,7 @@ use crate::solver::{
     Direction, EventFunctions, OdeSystem, SolverError, Stats, StepView, Tolerances, Tsit5,
 };
 use deferred::Deferred;
-use watch::{functionals, Functionals, Settled, Summary};
+use watch::{functionals, Functionals, Settled, StepKey, Summary};
 pub use watch::{Quantities, StepBounds};
 
 /// The most solver steps one `advance_to` may take (a bound on its loop: at the default step
@@ -252,19 +252,42 @@ impl Simulator {
     /// the same records, only those the bounds leave to the point: the others' figures stay
     /// as the last read left them), and whether every figure is finite (checked where
     /// written; after figures that are not, the next read writes all of them again).
+    #[inline]
     pub fn read_summary(&mut self) -> (Quantities, bool) {
-        self.take_in_deferred();
-        let summary = &self.summary;
-        let bounds = &mut self.reads;
-        let (t0, t1) = self.solver.last_step();
-        // Strictly inside a step (at its end the state and rate are the equations', which
-        // the dense output's bounds do not cover exactly), from where the records stand.
-        if t1 > t0 && self.t > summary.until && summary.until >= t0 && self.t < self.solver.t() {
-            let key = (t0, t1, self.solver.stats().accepted, self.records_id);
-            // The common read: the same step and records as the last, nothing open.
-            if let Some(written) = bounds.settle_at(key, self.t) {
-                return (written, self.t.is_finite());
+        // The common read: inside the same step, from the same records as the last read,
+        // nothing open (the deferred steps are none: the last read took them in, and a
+        // step left since is a new key).
+        if self.deferred.is_empty() {
+            if let Some(key) = self.inside_step() {
+                if let Some(written) = self.reads.settle_at(key, self.t) {
+                    self.summary_asked = true;
+                    return (written, self.t.is_finite());
+                }
             }
+        }
+        self.read_summary_made()
+    }
+
+    /// The key of the last step and records if the current time lies strictly inside the
+    /// step (at its end the state and rate are the equations', which the dense output's
+    /// bounds do not cover exactly) and the records stand inside it, before the time.
+    #[inline]
+    fn inside_step(&self) -> Option<StepKey> {
+        let (t0, t1) = self.solver.last_step();
+        let until = self.summary.until;
+        let inside = t1 > t0 && self.t > until && until >= t0 && self.t < self.solver.t();
+        inside.then(|| (t0, t1, self.solver.stats().accepted, self.records_id))
+    }
+
+    /// [`Simulator::read_summary`] past the common read.
+    #[inline(never)]
+    fn read_summary_made(&mut self) -> (Quantities, bool) {
+        self.take_in_deferred();
+        if let Some(key) = self.inside_step() {
+            // Not the common read (tried first, and taking in deferred steps makes new
+            // records).
+            let summary = &self.summary;
+            let bounds = &mut self.reads;
             bounds.for_step(key, &self.watched, &self.solver);
             bounds.classify(summary);
             let (written, open) = summary.figures_by_bounds(bounds, self.t);
@@ -455,6 +478,7 @@ impl Simulator {
     }
 
     /// The outputs at the current time and phase for another state and other inputs.
+    #[inline]
     pub fn outputs_with(&self, x: &State, inputs: &Inputs) -> Outputs {
         let mut o = self
             .model
