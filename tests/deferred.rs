@@ -122,6 +122,12 @@ fn a_deferred_summary_is_the_eager_one() {
         compared += run(soft, 1e-6, room, reads, true, 3 * room as u64 + reads);
     }
     compared += run(Params::default(), 1e-9, 2048, 100, true, 5);
+    // Read at every point, as a master reads the outputs: the eager simulation's bounds
+    // settle quantities in every step it leaves, the event steps among them.
+    for rtol in [1e-6, 1e-9] {
+        compared += run(Params::default(), rtol, 512, 1, false, 1);
+        compared += run(soft, rtol, 512, 1, true, 1);
+    }
     assert!(compared > 1000, "{compared} reads compared");
 }
 
