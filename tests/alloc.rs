@@ -197,3 +197,38 @@ fn no_allocation_in_do_step_and_get_set_with_logging_on() {
         log.bytes.get()
     );
 }
+
+/// The bytes an instance of `fmu_type` allocates from fmi2Instantiate to the end of
+/// initialization.
+fn bytes_to_initialize(fmu_type: i32) -> u64 {
+    use api::*;
+    let log = Log::new();
+    let before = common::counting::allocated_bytes();
+    let c = log.instantiate_as("bytes", fmu_type);
+    assert!(!c.is_null());
+    assert_eq!(setup(c, Some(3.0)), fmi2Status::fmi2OK);
+    assert_eq!(enter_init(c), fmi2Status::fmi2OK);
+    assert_eq!(exit_init(c), fmi2Status::fmi2OK);
+    let bytes = common::counting::allocated_bytes() - before;
+    free(c);
+    bytes
+}
+
+/// The room for the deferred steps of the summary outputs (512 steps of about half a
+/// kilobyte) is made for Co-Simulation only: a Model Exchange importer integrates, and its
+/// instance never holds a step. A Model Exchange instance allocates less than a tenth of a
+/// Co-Simulation one's to be initialized.
+#[test]
+fn only_a_co_simulation_instance_makes_room_for_deferred_steps() {
+    use api::*;
+    let (me, cs) = (
+        bytes_to_initialize(fmi2ModelExchange),
+        bytes_to_initialize(fmi2CoSimulation),
+    );
+    println!("allocated to initialize: Model Exchange {me} bytes, Co-Simulation {cs} bytes");
+    assert!(cs >= 200 * 1024, "the room: {cs} bytes");
+    assert!(
+        me * 10 < cs,
+        "Model Exchange {me} bytes, Co-Simulation {cs} bytes"
+    );
+}

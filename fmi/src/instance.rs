@@ -221,6 +221,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<()> {
+        self.experiment.interface = self.interface;
         self.model.exit_initialization(&self.experiment)?;
         self.state = (self.rules.running)(self.interface, self.options.event_mode_used);
         Ok(())

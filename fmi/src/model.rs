@@ -5,6 +5,7 @@
 
 use std::fmt;
 
+use crate::state::Interface;
 use crate::variable::{VarKind, Variable};
 
 /// The experiment set up by the importer (fmi2SetupExperiment, fmi3EnterInitializationMode).
@@ -13,6 +14,9 @@ pub struct Experiment {
     pub tolerance: Option<f64>,
     pub start: f64,
     pub stop: Option<f64>,
+    /// The interface the instance runs under (set by the instance as initialization ends: a
+    /// model may prepare only what that interface uses).
+    pub interface: Interface,
     /// The latest end a step may have: the stop time with a relative slack of 1e-12 (+inf
     /// without one), made once here for the check of every step.
     pub(crate) stop_limit: f64,
@@ -25,6 +29,7 @@ impl Experiment {
             tolerance,
             start,
             stop,
+            interface: Interface::CoSimulation,
             stop_limit,
         }
     }

@@ -208,7 +208,10 @@ pub fn decode<M: Model>(rules: &Rules, bytes: &[u8]) -> FmiResult<Snapshot<M>> {
     let snapshot = Snapshot {
         interface,
         state,
-        experiment: Experiment::new(tolerance, start, stop),
+        experiment: Experiment {
+            interface,
+            ..Experiment::new(tolerance, start, stop)
+        },
         time,
         model,
     };

@@ -6,8 +6,8 @@ mod reads;
 pub mod variables;
 
 use fmi::{
-    AtEvents, EventLog, EventUpdate, Experiment, FmiError, FmiResult, IntermediateUpdate,
-    ModelInfo, StepEnd, StepError,
+    AtEvents, EventLog, EventUpdate, Experiment, FmiError, FmiResult, Interface,
+    IntermediateUpdate, ModelInfo, StepEnd, StepError,
 };
 use serde::{Deserialize, Serialize};
 
@@ -232,7 +232,11 @@ impl fmi::Model for Launcher {
         let mut sim =
             Simulator::new(self.params, rtol, experiment.start).map_err(|e| e.to_string())?;
         sim.set_inputs(self.inputs);
-        sim.defer_summary(DEFERRED_STEPS);
+        // Only Co-Simulation steps the solver (a Model Exchange importer integrates: the
+        // room would never hold a step).
+        if experiment.interface == Interface::CoSimulation {
+            sim.defer_summary(DEFERRED_STEPS);
+        }
         self.sim = Some(Box::new(sim));
         self.point.clear();
         Ok(())
