@@ -263,6 +263,11 @@ impl Summary {
                 bounds.start_made.insert(k);
             }
             let ends = [bounds.start[k], (t, a.value(t), a.slope(t))];
+            // The roots located on this step's polynomial (none yet for a new step).
+            if !bounds.roots_made.contains(k) {
+                bounds.roots[k] = Roots::default();
+                bounds.roots_made.insert(k);
+            }
             let known = Known {
                 along: Some(a),
                 roots: Some(&mut bounds.roots[k]),
@@ -364,6 +369,8 @@ pub struct StepBounds {
     /// Each quantity along the step, and the roots reads have located on it.
     pub along: [Along; WATCHED],
     roots: [Roots; WATCHED],
+    /// The quantities whose roots are this step's (the others' are cleared when first used).
+    roots_made: Quantities,
     /// What the bounds settle of the records at a read inside the step, for records with the
     /// peaks at the step's start, if `classified` (all it depends on; the peak, and so the
     /// band, stays below 0.99 of the peak): a quantity in none of the sets keeps its records
@@ -428,7 +435,7 @@ impl StepBounds {
             self.along[k] = f;
         }
         self.key = Some(key);
-        self.roots = [Roots::default(); WATCHED];
+        self.roots_made = Quantities::default();
         self.classified = false;
         self.figures_whole = false;
     }
@@ -454,7 +461,7 @@ impl StepBounds {
             if (!settles && c <= 0.99 * r.peak) || (settles && c * (1.0 + MARGIN) < band) {
                 continue;
             }
-            self.abs[k] = self.along[k].poly.bounds();
+            self.abs[k] = self.along[k].poly.bounds_with(c);
             let (lo, hi) = self.abs[k];
             if hi.is_nan() || hi > 0.99 * r.peak {
                 self.open.insert(k);
@@ -478,7 +485,14 @@ impl StepBounds {
 
     /// Whether every figure held is finite.
     pub fn figures_finite(&self) -> bool {
-        self.figures.iter().all(|v| v.is_finite())
+        // v - v is 0 for a finite v and NaN otherwise: one sum for all of them (in two
+        // lanes), not a test of each.
+        #[allow(clippy::eq_op)]
+        const _: () = assert!(3 * WATCHED % 2 == 0, "the figures in pairs");
+        let probe = self.figures.chunks_exact(2).fold([0.0; 2], |s, c| {
+            [s[0] + (c[0] - c[0]), s[1] + (c[1] - c[1])]
+        });
+        probe[0] + probe[1] == 0.0
     }
 
     /// What the bounds settle of a stretch from where the records stand to a time inside the
@@ -517,6 +531,7 @@ impl Default for StepBounds {
             coarse: [0.0; WATCHED],
             along: [Along::constant(0.0, 0.0); WATCHED],
             roots: [Roots::default(); WATCHED],
+            roots_made: Quantities::default(),
             above: Quantities::default(),
             above_if: Quantities::default(),
             open: Quantities::default(),

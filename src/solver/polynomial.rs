@@ -36,6 +36,12 @@ impl Poly {
     /// convex hull property), with a margin for their rounding (a few ulps of Σ |c_j|, and
     /// the smallest normal number).
     fn bernstein(&self) -> ([f64; TERMS], f64) {
+        self.bernstein_with(self.coarse_bound())
+    }
+
+    /// [`Poly::bernstein`] given Σ |c_j| ([`Poly::coarse_bound`]).
+    #[inline]
+    fn bernstein_with(&self, sum: f64) -> ([f64; TERMS], f64) {
         let [c0, c1, c2, c3, c4] = self.0;
         let beta = [
             c0,
@@ -46,7 +52,6 @@ impl Poly {
         ];
         // Relative to the coefficients, and at least the smallest normal number (where they
         // are subnormal, their rounding is absolute).
-        let sum: f64 = self.0.iter().map(|c| c.abs()).sum();
         let margin = 16.0 * f64::EPSILON * sum + f64::MIN_POSITIVE;
         (beta, margin)
     }
@@ -59,7 +64,13 @@ impl Poly {
 
     /// ([`Poly::lower_bound`], [`Poly::bound`]) from one set of Bernstein coefficients.
     pub fn bounds(&self) -> (f64, f64) {
-        let (beta, margin) = self.bernstein();
+        self.bounds_with(self.coarse_bound())
+    }
+
+    /// [`Poly::bounds`] given Σ |c_j| ([`Poly::coarse_bound`], made already).
+    #[inline]
+    pub fn bounds_with(&self, sum: f64) -> (f64, f64) {
+        let (beta, margin) = self.bernstein_with(sum);
         let (lo, hi) = beta
             .iter()
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), b| {
