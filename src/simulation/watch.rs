@@ -484,10 +484,9 @@ impl StepBounds {
     }
 
     /// Whether every figure held is finite.
+    #[allow(clippy::eq_op)] // the point: v - v is NaN for inf and NaN, 0 for a finite v
     pub fn figures_finite(&self) -> bool {
-        // v - v is 0 for a finite v and NaN otherwise: one sum for all of them (in two
-        // lanes), not a test of each.
-        #[allow(clippy::eq_op)]
+        // One sum for all of them (in two lanes), not a test of each.
         const _: () = assert!(3 * WATCHED % 2 == 0, "the figures in pairs");
         let probe = self.figures.chunks_exact(2).fold([0.0; 2], |s, c| {
             [s[0] + (c[0] - c[0]), s[1] + (c[1] - c[1])]
