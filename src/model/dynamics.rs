@@ -341,9 +341,21 @@ impl Model {
     }
 
     /// The accelerations after the exit and the element forces they come from (for the
-    /// outputs, which carry both); `(s, c)` the sine and cosine of φ_p.
-    #[inline]
+    /// outputs, which carry both); `(s, c)` the sine and cosine of φ_p. A call of its own
+    /// (the right-hand side's: inlined there it costs the steps more).
+    #[inline(never)]
     pub fn exited_dynamics(
+        &self,
+        x: &State,
+        inp: &Inputs,
+        trig: (f64, f64),
+    ) -> Option<(Vector4<f64>, [f64; 3])> {
+        self.exited_dynamics_inlined(x, inp, trig)
+    }
+
+    /// [`Model::exited_dynamics`] inlined where it is called (the outputs at a point).
+    #[inline(always)]
+    pub fn exited_dynamics_inlined(
         &self,
         x: &State,
         inp: &Inputs,

@@ -127,7 +127,7 @@ impl Model {
         let trig = super::kinematics::sin_cos(x[PHI_P]);
         let values = exit.copied().unwrap_or_default();
         let found = if phase == Phase::Exited {
-            self.exited_dynamics(x, inp, trig)
+            self.exited_dynamics_inlined(x, inp, trig)
                 .map(|(qdd, [s1, s2, _])| (qdd, [s1, s2], values.motor()))
         } else {
             let motor = self.schedule.motor(t);
