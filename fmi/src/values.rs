@@ -3,7 +3,7 @@
 //! FMI 3.0's extra variables (time and the event indicators) are answered here.
 
 use crate::instance::{finite, Instance, Result};
-use crate::model::Model;
+use crate::model::{FmiError, Model};
 use crate::variable::{VarInfo, VarKind};
 
 impl<M: Model> Instance<M> {
@@ -65,21 +65,36 @@ impl<M: Model> Instance<M> {
             .filter(|i| *i < M::INFO.event_indicators.len())
     }
 
+    #[inline(always)] // into the entry point: a read of the table's variables is one call
     pub fn get_float64(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<()> {
         if !self.rules.extra_variables {
             // Every reference is one of the table's: read in one go, each checked by the
             // model on the way; a refusal is explained here.
             if let Err(e) = self.model.get_float64s(vrs, values) {
-                for vr in vrs {
-                    self.check_kind(*vr, VarKind::Float64)?;
-                }
-                return Err(e);
+                return self.refused(vrs, e);
             }
             if M::CHECKS_READS {
                 return Ok(());
             }
             return finite("value", values);
         }
+        self.get_float64_with_extra(vrs, values)
+    }
+
+    /// Why a read of the table's variables was refused: the first reference that is not a
+    /// Float64 variable, else the model's reason.
+    #[cold]
+    #[inline(never)]
+    fn refused(&self, vrs: &[u32], e: FmiError) -> Result<()> {
+        for vr in vrs {
+            self.check_kind(*vr, VarKind::Float64)?;
+        }
+        Err(e)
+    }
+
+    /// [`Instance::get_float64`] where the time and the event indicators are variables too.
+    #[inline(never)]
+    fn get_float64_with_extra(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<()> {
         let time = self.time_reference();
         // The event indicators, evaluated at most once a call, on the stack for up to
         // INDICATORS_ON_STACK of them (a heap buffer only beyond).
