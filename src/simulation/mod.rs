@@ -478,7 +478,7 @@ impl Simulator {
     }
 
     /// The outputs at the current time and phase for another state and other inputs.
-    #[inline]
+    #[inline(always)]
     pub fn outputs_with(&self, x: &State, inputs: &Inputs) -> Outputs {
         let mut o = self
             .model
