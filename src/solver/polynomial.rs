@@ -21,7 +21,8 @@ impl Poly {
 
     /// p(s) by Horner's rule.
     pub fn value(&self, s: f64) -> f64 {
-        self.0.iter().rev().fold(0.0, |acc, c| acc * s + c)
+        let (last, rest) = (self.0[TERMS - 1], &self.0[..TERMS - 1]);
+        rest.iter().rev().fold(last, |acc, c| acc * s + c)
     }
 
     /// p'(s) by Horner's rule.

@@ -79,6 +79,7 @@ fn all_finite<const N: usize>(a: &SVector<f64, N>, b: &SVector<f64, N>) -> bool 
 
 /// The dense output of a step from `t_prev` of length `h_prev` (none if 0) at `t`, by
 /// Horner's rule (as [`Poly::value`], component by component).
+#[inline(never)]
 fn interpolate_on<const N: usize>(
     t_prev: f64,
     h_prev: f64,
@@ -89,7 +90,10 @@ fn interpolate_on<const N: usize>(
         return d[0];
     }
     let s = (t - t_prev) / h_prev;
-    d.iter().rev().fold(SVector::zeros(), |acc, c| acc * s + c)
+    d[..TERMS - 1]
+        .iter()
+        .rev()
+        .fold(d[TERMS - 1], |acc, c| acc * s + c)
 }
 
 /// The leading (s⁴) coefficients of the dense-output weights wᵢ(s) of the paper (each
