@@ -27,9 +27,10 @@ impl Poly {
 
     /// p'(s) by Horner's rule.
     pub fn slope(&self, s: f64) -> f64 {
-        (1..TERMS)
+        let last = (TERMS - 1) as f64 * self.0[TERMS - 1];
+        (1..TERMS - 1)
             .rev()
-            .fold(0.0, |acc, j| acc * s + j as f64 * self.0[j])
+            .fold(last, |acc, j| acc * s + j as f64 * self.0[j])
     }
 
     /// p's coefficients in the Bernstein basis of degree 4 on [0, 1]: p(s) = Σ β_j C(4, j)
