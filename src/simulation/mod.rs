@@ -302,8 +302,7 @@ impl Simulator {
             let finite = if written == Quantities::ALL {
                 bounds.figures_finite()
             } else {
-                let of = |k: usize| &bounds.figures()[3 * k..3 * k + 3];
-                self.t.is_finite() && open.iter().all(|k| of(k).iter().all(|v| v.is_finite()))
+                self.t.is_finite() && bounds.figures_finite_of(open)
             };
             if !finite {
                 bounds.forget_figures();

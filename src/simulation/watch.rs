@@ -220,6 +220,7 @@ impl Summary {
     /// bounds leave open, to be taken in by `figures_along` on their polynomials along the
     /// step (`bounds.along`), the ends the polynomials' values and slopes (a read inside a
     /// step needs no state or rate there). The records stay as they are.
+    #[inline(always)] // into the read: a call for a few tests at most points
     pub fn figures_by_bounds(&self, bounds: &mut StepBounds, t: f64) -> (Quantities, Quantities) {
         let moving = bounds.above.union(bounds.above_if).union(bounds.open);
         let written = if bounds.figures_whole {
@@ -492,6 +493,18 @@ impl StepBounds {
             [s[0] + (c[0] - c[0]), s[1] + (c[1] - c[1])]
         });
         probe[0] + probe[1] == 0.0
+    }
+
+    /// Whether the figures held of the quantities `which` are finite (one sum, as
+    /// [`StepBounds::figures_finite`]).
+    #[allow(clippy::eq_op)] // the point: v - v is NaN for inf and NaN, 0 for a finite v
+    pub fn figures_finite_of(&self, which: Quantities) -> bool {
+        let mut probe = 0.0;
+        for k in which.iter() {
+            let [a, b, c] = [0, 1, 2].map(|i| self.figures[3 * k + i]);
+            probe += (a - a) + (b - b) + (c - c);
+        }
+        probe == 0.0
     }
 
     /// What the bounds settle of a stretch from where the records stand to a time inside the
