@@ -246,6 +246,7 @@ impl Summary {
 
     /// The figures at `t` inside the step of the quantities in `which` (those the bounds
     /// leave open, [`Summary::figures_by_bounds`]), into the bounds' figures.
+    #[inline(always)]
     pub fn figures_along(
         &self,
         f: &Functionals,
@@ -428,6 +429,7 @@ impl StepBounds {
         }
     }
 
+    #[inline(always)]
     fn make(&mut self, key: StepKey, f: &Functionals, dense: &dyn Dense<STATES>) {
         let y = Components::new(dense);
         for (k, w) in f.iter().enumerate() {
