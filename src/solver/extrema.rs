@@ -494,7 +494,7 @@ impl Record {
     }
 
     /// |f| falls into the band between a and b: the crossing, located on the step.
-    #[inline(never)]
+    #[inline]
     fn cross<const N: usize>(
         &mut self,
         w: &Linear<N>,
