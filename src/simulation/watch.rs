@@ -487,18 +487,12 @@ impl StepBounds {
     }
 
     /// Whether every figure held is finite.
-    #[allow(clippy::eq_op)] // the point: v - v is NaN for inf and NaN, 0 for a finite v
     pub fn figures_finite(&self) -> bool {
-        // One sum for all of them (in two lanes), not a test of each.
-        const _: () = assert!(3 * WATCHED % 2 == 0, "the figures in pairs");
-        let probe = self.figures.chunks_exact(2).fold([0.0; 2], |s, c| {
-            [s[0] + (c[0] - c[0]), s[1] + (c[1] - c[1])]
-        });
-        probe[0] + probe[1] == 0.0
+        fmi::all_finite(&self.figures)
     }
 
-    /// Whether the figures held of the quantities `which` are finite (one sum, as
-    /// [`StepBounds::figures_finite`]).
+    /// Whether the figures held of the quantities `which` are finite (v - v is 0 only for a
+    /// finite v: one sum, as `fmi::all_finite`).
     #[allow(clippy::eq_op)] // the point: v - v is NaN for inf and NaN, 0 for a finite v
     pub fn figures_finite_of(&self, which: Quantities) -> bool {
         let mut probe = 0.0;
