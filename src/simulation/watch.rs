@@ -431,11 +431,19 @@ impl StepBounds {
 
     #[inline(always)]
     fn make(&mut self, key: StepKey, f: &Functionals, dense: &dyn Dense<STATES>) {
-        let y = Components::new(dense);
-        for (k, w) in f.iter().enumerate() {
-            let f = w.along(&y);
-            self.coarse[k] = f.poly.coarse_bound();
-            self.along[k] = f;
+        if let Some((t0, h, d)) = dense.coefficients() {
+            for (k, w) in f.iter().enumerate() {
+                let f = w.along_coefficients(t0, h, d);
+                self.coarse[k] = f.poly.coarse_bound();
+                self.along[k] = f;
+            }
+        } else {
+            let y = Components::new(dense);
+            for (k, w) in f.iter().enumerate() {
+                let f = w.along(&y);
+                self.coarse[k] = f.poly.coarse_bound();
+                self.along[k] = f;
+            }
         }
         self.key = Some(key);
         self.roots_made = Quantities::default();

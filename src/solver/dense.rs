@@ -102,6 +102,10 @@ impl<const N: usize> Dense<N> for StepView<'_, N> {
             poly: Poly(std::array::from_fn(|j| self.d[j][k])),
         }
     }
+
+    fn coefficients(&self) -> Option<(f64, f64, &Coefficients<N>)> {
+        (self.h_prev != 0.0).then_some((self.t_prev, self.h_prev, self.d))
+    }
 }
 
 /// A step's [`StepView`] as plain data.

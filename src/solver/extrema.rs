@@ -6,7 +6,7 @@
 
 use nalgebra::SVector;
 
-use super::polynomial::Poly;
+use super::polynomial::{Poly, TERMS};
 
 /// A watched quantity f = c + a·y + b·y', with f' = a·y' + b·y''.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -131,6 +131,18 @@ impl<const N: usize> Linear<N> {
     /// each made once for all the quantities that share `y`).
     pub fn along(&self, y: &Components<N>) -> Along {
         self.along_with(|k| *y.get(k))
+    }
+
+    /// The quantity along a step whose components have the monomial coefficients `d`
+    /// ([`Dense::coefficients`]): [`Linear::along`] with no component made on its own (the
+    /// same numbers).
+    #[inline(always)]
+    pub fn along_coefficients(&self, t0: f64, h: f64, d: &[SVector<f64, N>; TERMS]) -> Along {
+        self.along_with(|k| Along {
+            t0,
+            h,
+            poly: Poly(std::array::from_fn(|j| d[j][k])),
+        })
     }
 
     /// The quantity along a step from `component(k)`, component k of the state along it.
@@ -326,6 +338,12 @@ pub trait Dense<const N: usize> {
     /// Every component along the step (one call for all: component k at place k).
     fn components(&self) -> [Along; N] {
         std::array::from_fn(|k| self.component(k))
+    }
+    /// The step's start and length and the monomial coefficients of its components (the
+    /// coefficient of s^j of component k at `[j][k]`), where it has a dense output: what
+    /// [`Dense::component`] reads (None where it gives constants, after a restart).
+    fn coefficients(&self) -> Option<(f64, f64, &[SVector<f64, N>; TERMS])> {
+        None
     }
 }
 
