@@ -242,6 +242,71 @@ fn fmu_states_taken_while_steps_are_kept_give_the_summary_outputs() {
     free(keeping);
 }
 
+/// An instance that reads every Real output after every step (one list, as a master
+/// does), but at every seventh point the outputs that are not summary outputs only, gives
+/// at every point the summary outputs of the full pass over the dense output through the
+/// state (`Simulator::summary` of the same launch alongside): peaks to 1e-12 of their size,
+/// their times and the settling times to 1e-9 s. (A read that moves only settling times
+/// copies only those into the point's values: the others must be those an earlier read
+/// left there.)
+#[test]
+fn every_output_read_at_every_point_gives_the_summary_of_the_full_pass() {
+    use shorad_launch::fmu::variables::{real_outputs, Access};
+    use shorad_launch::solver::extrema::Figure;
+    let all: Vec<u32> = real_outputs().map(|(vr, _)| vr).collect();
+    let signals: Vec<u32> = real_outputs()
+        .filter(|(_, v)| !matches!(v.access, Access::Summary(..)))
+        .map(|(vr, _)| vr)
+        .collect();
+    let log = Log::new();
+    let c = log.instantiate("all");
+    assert_eq!(setup(c, Some(3.0)), fmi2OK);
+    assert_eq!(enter_init(c), fmi2OK);
+    assert_eq!(exit_init(c), fmi2OK);
+    let tol = shorad_launch::fmu::DEFAULT_TOLERANCE;
+    let mut sim = Simulator::new(Params::default(), tol, 0.0).expect("a valid launcher");
+    let mut v = vec![0.0; all.len()];
+    let mut compared = 0;
+    for k in 0..3000 {
+        let t = (k + 1) as f64 * 1e-3;
+        assert_eq!(do_step(c, k as f64 * 1e-3, 1e-3), fmi2OK);
+        sim.advance_to(t).expect("the launch integrates");
+        if k % 7 == 3 {
+            let n = signals.len();
+            assert_eq!(get_real(c, &signals, &mut v[..n]), fmi2OK);
+            continue;
+        }
+        assert_eq!(get_real(c, &all, &mut v), fmi2OK);
+        let exact = sim.summary();
+        for (i, (_, var)) in real_outputs().enumerate() {
+            let Access::Summary(w, figure) = var.access else {
+                continue;
+            };
+            let r = &exact.records[w as usize];
+            let (got, want) = (
+                v[i],
+                match figure {
+                    Figure::Peak => r.peak,
+                    Figure::PeakTime => r.time,
+                    Figure::Settle => r.last_above,
+                },
+            );
+            let bound = match figure {
+                Figure::Peak => 1e-12 * (1.0 + want.abs()),
+                _ => 1e-9,
+            };
+            assert!(
+                (got - want).abs() <= bound,
+                "t = {t}: {} = {got}, the full pass gives {want}",
+                var.name
+            );
+            compared += 1;
+        }
+    }
+    assert!(compared > 2500 * 23, "{compared} summary outputs compared");
+    free(c);
+}
+
 /// The serialized form of the FMU state `s` of `c`.
 fn serialize_state(c: fmi2Component, s: fmi2FMUstate) -> Vec<u8> {
     let mut n = 0;

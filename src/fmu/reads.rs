@@ -13,6 +13,7 @@ use super::Launcher;
 use crate::model::{Inputs, State};
 use crate::simulation::watch::Summary;
 use crate::simulation::Simulator;
+use crate::solver::extrema::Figure;
 
 /// The part of a point's values a Float64 variable belongs to (a bit of a mask).
 const SETUP: u8 = 1;
@@ -164,11 +165,36 @@ const fn walk(mut out: Option<&mut [(usize, usize)]>, pairs: usize) -> (usize, u
 }
 const PAIRS: usize = walk(None, 0).0;
 
+const SUMMARY_COPIES_LEN: usize = PAIRS + walk(None, 0).1;
+
 /// [`SUMMARY_SLOTS`] as pairs (each copied as two neighbours), then singles.
-static SUMMARY_COPIES: [(usize, usize); PAIRS + walk(None, 0).1] = {
-    let mut out = [(0, 0); PAIRS + walk(None, 0).1];
+const SUMMARY_COPIES_CONST: [(usize, usize); SUMMARY_COPIES_LEN] = {
+    let mut out = [(0, 0); SUMMARY_COPIES_LEN];
     walk(Some(&mut out), PAIRS);
     out
+};
+static SUMMARY_COPIES: [(usize, usize); SUMMARY_COPIES_LEN] = SUMMARY_COPIES_CONST;
+
+// The pairs are each a peak and its time, the singles the settling times: a read that moves
+// only settling times copies the singles alone (`make_from`).
+const _: () = {
+    let mut k = 0;
+    while k < SUMMARY_COPIES_LEN {
+        let figure = match VARIABLES[SUMMARY_COPIES_CONST[k].0].access {
+            Access::Summary(_, figure) => figure as usize,
+            _ => panic!("a summary copy is of a summary output"),
+        };
+        let expected = if k < PAIRS {
+            Figure::Peak
+        } else {
+            Figure::Settle
+        };
+        assert!(
+            figure == expected as usize,
+            "pairs of peaks and times, then settling times"
+        );
+        k += 1;
+    }
 };
 
 /// The most references a read plan holds (a read of more is checked each time).
@@ -476,8 +502,11 @@ fn make_from(sim: &mut Simulator, inputs: &Inputs, point: &mut Point, missing: u
         if !written.is_empty() {
             let figures = sim.summary_figures();
             let (pairs, singles) = SUMMARY_COPIES.split_at(PAIRS);
-            for &(vr, slot) in pairs {
-                point.values[vr..vr + 2].copy_from_slice(&figures[slot..slot + 2]);
+            // The pairs are peaks and their times: the common read moves none.
+            if !sim.summary_settles_only() {
+                for &(vr, slot) in pairs {
+                    point.values[vr..vr + 2].copy_from_slice(&figures[slot..slot + 2]);
+                }
             }
             for &(vr, slot) in singles {
                 point.values[vr] = figures[slot];

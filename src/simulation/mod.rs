@@ -126,6 +126,9 @@ pub struct Simulator {
     /// next step is taken in as the solver leaves it (the summary is read at every
     /// communication point, and deferring would only move the work).
     summary_asked: bool,
+    /// Whether the last read of the summary moved only settling times (the common read,
+    /// [`Simulator::read_summary`]).
+    settles_only: bool,
 }
 
 impl Clone for Simulator {
@@ -195,6 +198,7 @@ impl Simulator {
             watched,
             deferred: Deferred::default(),
             summary_asked: false,
+            settles_only: false,
         })
     }
 
@@ -261,6 +265,7 @@ impl Simulator {
             if let Some(key) = self.inside_step() {
                 if let Some(written) = self.reads.settle_at(key, self.t) {
                     self.summary_asked = true;
+                    self.settles_only = true;
                     return (written, self.t.is_finite());
                 }
             }
@@ -283,6 +288,7 @@ impl Simulator {
     #[inline(never)]
     fn read_summary_made(&mut self) -> (Quantities, bool) {
         self.take_in_deferred();
+        self.settles_only = false;
         if let Some(key) = self.inside_step() {
             // Not the common read (tried first, and taking in deferred steps makes new
             // records).
@@ -312,6 +318,13 @@ impl Simulator {
         let all = self.summary();
         self.reads.set_figures(&all);
         (Quantities::ALL, self.reads.figures_finite())
+    }
+
+    /// Whether the last read ([`Simulator::read_summary`]) moved no figure but settling
+    /// times (of the quantities it returned as written).
+    #[inline]
+    pub fn summary_settles_only(&self) -> bool {
+        self.settles_only
     }
 
     /// The figures of the last read ([`Simulator::read_summary`]), each at its place
