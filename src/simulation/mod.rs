@@ -308,6 +308,8 @@ impl Simulator {
             let finite = if written == Quantities::ALL {
                 bounds.figures_finite()
             } else {
+                // Only settling times moved if no quantity was taken in on its polynomial.
+                self.settles_only = open.is_empty();
                 self.t.is_finite() && bounds.figures_finite_of(open)
             };
             if !finite {
