@@ -261,10 +261,12 @@ impl Summary {
             // The start is the same for every read from these records (made once).
             if !bounds.start_made.contains(k) {
                 let u = self.until;
-                bounds.start[k] = (u, a.value(u), a.slope(u));
+                let (v, d) = a.value_slope(u);
+                bounds.start[k] = (u, v, d);
                 bounds.start_made.insert(k);
             }
-            let ends = [bounds.start[k], (t, a.value(t), a.slope(t))];
+            let (v, d) = a.value_slope(t);
+            let ends = [bounds.start[k], (t, v, d)];
             // The roots located on this step's polynomial (none yet for a new step).
             if !bounds.roots_made.contains(k) {
                 bounds.roots[k] = Roots::default();

@@ -264,6 +264,19 @@ impl Along {
     pub fn slope(&self, t: f64) -> f64 {
         self.poly.slope((t - self.t0) / self.h) / self.h
     }
+    /// (f(t), f'(t)) together, by one pass of Horner's rule (the slope to rounding that of
+    /// [`Along::slope`]).
+    #[inline(always)]
+    pub fn value_slope(&self, t: f64) -> (f64, f64) {
+        let s = (t - self.t0) / self.h;
+        let c = &self.poly.0;
+        let (mut v, mut d) = (c[TERMS - 1], 0.0);
+        for c in c[..TERMS - 1].iter().rev() {
+            d = d * s + v;
+            v = v * s + c;
+        }
+        (v, d / self.h)
+    }
     /// The root between `ta` and `tb`, to within `tol`, of a polynomial `p` in the step's
     /// variable (see [`Poly::root`]).
     pub fn root(&self, p: &Poly, ta: f64, tb: f64, tol: f64) -> f64 {
@@ -541,5 +554,51 @@ impl Record {
             && (m.measure == Measure::Max || self.peak >= 0.0)
             && self.time <= until
             && self.last_above <= until
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One pass of Horner's rule gives f and f' of a quantity along a step: those of its
+    /// polynomial in factored form, p(s) = (s − 1)(s + 2)(s − 1/2)(s + 3) with s = (t − t0)/h,
+    /// and of the derivative by the product rule, to 1e-12 of their size (s comes back from t
+    /// to within a few ulps of t/h, and the derivative's terms cancel to a tenth of their size).
+    #[test]
+    fn value_and_slope_together_are_the_factored_forms() {
+        let roots = [1.0, -2.0, 0.5, -3.0];
+        let p = (Poly::S - roots[0]) * (Poly::S - roots[1]) * (Poly::S - roots[2]);
+        let p = p * (Poly::S - roots[3]);
+        let along = Along {
+            t0: 0.3,
+            h: 0.02,
+            poly: p,
+        };
+        for i in 0..=20 {
+            let s = -0.5 + 0.1 * i as f64;
+            let t = along.t0 + along.h * s;
+            let value: f64 = roots.iter().map(|r| s - r).product();
+            let slope: f64 = (0..4)
+                .map(|j| {
+                    roots
+                        .iter()
+                        .enumerate()
+                        .filter(|(k, _)| *k != j)
+                        .map(|(_, r)| s - r)
+                        .product::<f64>()
+                })
+                .sum::<f64>()
+                / along.h;
+            let (v, d) = along.value_slope(t);
+            assert!(
+                (v - value).abs() <= 1e-12 * (1.0 + value.abs()),
+                "s = {s}: {v} vs {value}"
+            );
+            assert!(
+                (d - slope).abs() <= 1e-12 * (1.0 + slope.abs()),
+                "s = {s}: {d} vs {slope}"
+            );
+        }
     }
 }
