@@ -6,8 +6,7 @@
 use crate::model::kinematics::{PHI_P, PHI_V, Y_P};
 use crate::model::{Inputs, Model, State, STATES};
 use crate::solver::extrema::{
-    Along, Components, Dense, Figure, Known, Linear, Measure, Point, Record, Roots, Track,
-    SETTLING_SHARE,
+    Along, Dense, Figure, Known, Linear, Measure, Point, Record, Roots, Track, SETTLING_SHARE,
 };
 
 /// The watched quantities, in the order of the summary table.
@@ -431,20 +430,22 @@ impl StepBounds {
         }
     }
 
+    /// Each quantity along the step, and its coarse bound: from the step's coefficient rows
+    /// (a step with a dense output), else from the components one by one (two loops: one
+    /// with the branch inside reads 7 k instructions more a launch).
     #[inline(always)]
     fn make(&mut self, key: StepKey, f: &Functionals, dense: &dyn Dense<STATES>) {
         if let Some((t0, h, d)) = dense.coefficients() {
             for (k, w) in f.iter().enumerate() {
-                let f = w.along_coefficients(t0, h, d);
-                self.coarse[k] = f.poly.coarse_bound();
-                self.along[k] = f;
+                let a = w.along_coefficients(t0, h, d);
+                self.coarse[k] = a.poly.coarse_bound();
+                self.along[k] = a;
             }
         } else {
-            let y = Components::new(dense);
             for (k, w) in f.iter().enumerate() {
-                let f = w.along(&y);
-                self.coarse[k] = f.poly.coarse_bound();
-                self.along[k] = f;
+                let a = w.along_on(dense);
+                self.coarse[k] = a.poly.coarse_bound();
+                self.along[k] = a;
             }
         }
         self.key = Some(key);

@@ -127,12 +127,6 @@ impl<const N: usize> Linear<N> {
         self.along_with(|k| dense.component(k))
     }
 
-    /// The quantity along a step, from the state's components along it (only those it uses,
-    /// each made once for all the quantities that share `y`).
-    pub fn along(&self, y: &Components<N>) -> Along {
-        self.along_with(|k| *y.get(k))
-    }
-
     /// The quantity along a step whose components have the monomial coefficients `d`
     /// ([`Dense::coefficients`]): [`Linear::along`] with no component made on its own (the
     /// same numbers).
@@ -348,32 +342,11 @@ pub trait Dense<const N: usize> {
     fn jet(&self, t: f64) -> [SVector<f64, N>; 3];
     /// Component k of the state along the step.
     fn component(&self, k: usize) -> Along;
-    /// Every component along the step (one call for all: component k at place k).
-    fn components(&self) -> [Along; N] {
-        std::array::from_fn(|k| self.component(k))
-    }
     /// The step's start and length and the monomial coefficients of its components (the
     /// coefficient of s^j of component k at `[j][k]`), where it has a dense output: what
     /// [`Dense::component`] reads (None where it gives constants, after a restart).
     fn coefficients(&self) -> Option<(f64, f64, &[SVector<f64, N>; TERMS])> {
         None
-    }
-}
-
-/// The components of the state along one step, all made at once (for the quantities that
-/// share them).
-pub struct Components<const N: usize> {
-    all: [Along; N],
-}
-
-impl<const N: usize> Components<N> {
-    pub fn new(dense: &dyn Dense<N>) -> Self {
-        Self {
-            all: dense.components(),
-        }
-    }
-    pub fn get(&self, k: usize) -> &Along {
-        &self.all[k]
     }
 }
 
