@@ -77,6 +77,13 @@ impl<'a, const N: usize> StepView<'a, N> {
         out
     }
 
+    /// The step's start, length and coefficient rows, if it has a dense output
+    /// ([`Dense::coefficients`]).
+    #[inline]
+    pub(super) fn rows(&self) -> Option<(f64, f64, &'a Coefficients<N>)> {
+        (self.h_prev != 0.0).then_some((self.t_prev, self.h_prev, self.d))
+    }
+
     /// The start of the step: (t, y, y'), y' the equations' (its first stage).
     pub fn step_start(&self) -> (f64, &'a SVector<f64, N>, SVector<f64, N>) {
         if self.h_used == 0.0 {
@@ -104,7 +111,7 @@ impl<const N: usize> Dense<N> for StepView<'_, N> {
     }
 
     fn coefficients(&self) -> Option<(f64, f64, &Coefficients<N>)> {
-        (self.h_prev != 0.0).then_some((self.t_prev, self.h_prev, self.d))
+        self.rows()
     }
 }
 

@@ -601,8 +601,7 @@ impl<const N: usize> super::extrema::Dense<N> for Tsit5<N> {
     }
 
     fn coefficients(&self) -> Option<(f64, f64, &super::dense::Coefficients<N>)> {
-        let d = &self.dense[self.cur & 1];
-        (self.h_prev != 0.0).then_some((self.t_prev, self.h_prev, d))
+        self.view().rows()
     }
 }
 
