@@ -15,7 +15,7 @@
 //! counts only what runs inside the FMU's functions.
 
 use fmi::fmi2::import::{Instance, Library};
-use shorad_launch::fmu::variables::{real_outputs, summary_outputs, Access, GUID};
+use shorad_launch::fmu::variables::{real_outputs, signal_outputs, summary_outputs, GUID};
 use shorad_launch::model::{Params, PARAMS};
 
 fn main() -> Result<(), String> {
@@ -30,10 +30,7 @@ fn main() -> Result<(), String> {
     let lib = Library::load(std::path::Path::new(&so))?;
     let all: Vec<u32> = real_outputs().map(|(vr, _)| vr).collect();
     let summary: Vec<u32> = summary_outputs().map(|(vr, _)| vr).collect();
-    let signals: Vec<u32> = real_outputs()
-        .filter(|(_, v)| !matches!(v.access, Access::Summary(..)))
-        .map(|(vr, _)| vr)
-        .collect();
+    let signals: Vec<u32> = signal_outputs().map(|(vr, _)| vr).collect();
     let params = Params::default();
     let values: Vec<f64> = PARAMS.iter().map(|p| (p.get)(&params)).collect();
     let param_vrs: Vec<u32> = (0..PARAMS.len() as u32).collect();

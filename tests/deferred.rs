@@ -251,13 +251,10 @@ fn fmu_states_taken_while_steps_are_kept_give_the_summary_outputs() {
 /// left there.)
 #[test]
 fn every_output_read_at_every_point_gives_the_summary_of_the_full_pass() {
-    use shorad_launch::fmu::variables::{real_outputs, Access};
+    use shorad_launch::fmu::variables::{real_outputs, signal_outputs, Access};
     use shorad_launch::solver::extrema::Figure;
     let all: Vec<u32> = real_outputs().map(|(vr, _)| vr).collect();
-    let signals: Vec<u32> = real_outputs()
-        .filter(|(_, v)| !matches!(v.access, Access::Summary(..)))
-        .map(|(vr, _)| vr)
-        .collect();
+    let signals: Vec<u32> = signal_outputs().map(|(vr, _)| vr).collect();
     let log = Log::new();
     let c = log.instantiate("all");
     assert_eq!(setup(c, Some(3.0)), fmi2OK);

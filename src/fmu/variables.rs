@@ -327,6 +327,12 @@ pub fn summary_outputs() -> impl Iterator<Item = (u32, &'static Variable)> {
     })
 }
 
+/// The Real outputs but the summary watch's (peaks, their times, settling times): the
+/// signals of the launch, in table order.
+pub fn signal_outputs() -> impl Iterator<Item = (u32, &'static Variable)> {
+    real_outputs().filter(|(_, v)| !matches!(v.access, Access::Summary(..)))
+}
+
 /// The value reference of the variable called `name`.
 pub fn value_reference(name: &str) -> Option<u32> {
     fmi::variable::position(&VARIABLES, name).map(|i| i as u32)
