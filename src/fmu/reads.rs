@@ -168,19 +168,18 @@ const PAIRS: usize = walk(None, 0).0;
 const SUMMARY_COPIES_LEN: usize = PAIRS + walk(None, 0).1;
 
 /// [`SUMMARY_SLOTS`] as pairs (each copied as two neighbours), then singles.
-const SUMMARY_COPIES_CONST: [(usize, usize); SUMMARY_COPIES_LEN] = {
+static SUMMARY_COPIES: [(usize, usize); SUMMARY_COPIES_LEN] = {
     let mut out = [(0, 0); SUMMARY_COPIES_LEN];
     walk(Some(&mut out), PAIRS);
     out
 };
-static SUMMARY_COPIES: [(usize, usize); SUMMARY_COPIES_LEN] = SUMMARY_COPIES_CONST;
 
 // The pairs are each a peak and its time, the singles the settling times: a read that moves
 // only settling times copies the singles alone (`make_from`).
 const _: () = {
     let mut k = 0;
     while k < SUMMARY_COPIES_LEN {
-        let figure = match VARIABLES[SUMMARY_COPIES_CONST[k].0].access {
+        let figure = match VARIABLES[SUMMARY_COPIES[k].0].access {
             Access::Summary(_, figure) => figure as usize,
             _ => panic!("a summary copy is of a summary output"),
         };

@@ -8,7 +8,7 @@
 use nalgebra::SVector;
 
 use super::extrema::{Along, Dense};
-use super::polynomial::{Poly, TERMS};
+use super::polynomial::TERMS;
 
 /// A step's dense output: the monomial coefficients in s = (t − t_prev)/h_prev of every
 /// component (y at the start, then those of s, s², s³, s⁴).
@@ -100,13 +100,9 @@ impl<const N: usize> Dense<N> for StepView<'_, N> {
 
     /// Component k of the dense output's coefficients.
     fn component(&self, k: usize) -> Along {
-        if self.h_prev == 0.0 {
-            return Along::constant(self.t, self.d[0][k]);
-        }
-        Along {
-            t0: self.t_prev,
-            h: self.h_prev,
-            poly: Poly(std::array::from_fn(|j| self.d[j][k])),
+        match self.rows() {
+            Some((t0, h, d)) => Along::component(t0, h, d, k),
+            None => Along::constant(self.t, self.d[0][k]),
         }
     }
 

@@ -128,15 +128,10 @@ impl<const N: usize> Linear<N> {
     }
 
     /// The quantity along a step whose components have the monomial coefficients `d`
-    /// ([`Dense::coefficients`]): [`Linear::along`] with no component made on its own (the
-    /// same numbers).
+    /// ([`Dense::coefficients`]): [`Linear::along_on`] read from the rows, the same numbers.
     #[inline(always)]
     pub fn along_coefficients(&self, t0: f64, h: f64, d: &[SVector<f64, N>; TERMS]) -> Along {
-        self.along_with(|k| Along {
-            t0,
-            h,
-            poly: Poly(std::array::from_fn(|j| d[j][k])),
-        })
+        self.along_with(|k| Along::component(t0, h, d, k))
     }
 
     /// The quantity along a step from `component(k)`, component k of the state along it.
@@ -246,6 +241,22 @@ pub struct Along {
 }
 
 impl Along {
+    /// Component k of the state along a step from `t0` of length `h` whose components have
+    /// the monomial coefficients `d` ([`Dense::coefficients`]).
+    #[inline(always)]
+    pub fn component<const N: usize>(
+        t0: f64,
+        h: f64,
+        d: &[SVector<f64, N>; TERMS],
+        k: usize,
+    ) -> Self {
+        Self {
+            t0,
+            h,
+            poly: Poly(std::array::from_fn(|j| d[j][k])),
+        }
+    }
+
     /// A quantity that stays at `value` (h is 1 so that nothing divides by zero).
     pub fn constant(t0: f64, value: f64) -> Self {
         let mut poly = Poly::default();
