@@ -21,7 +21,7 @@ use crate::solver::{
     Direction, EventFunctions, OdeSystem, SolverError, Stats, StepView, Tolerances, Tsit5,
 };
 use deferred::Deferred;
-use watch::{functionals, Functionals, Settled, StepKey, Summary};
+use watch::{functionals, Functionals, Settle, Settled, StepKey, Summary};
 pub use watch::{Quantities, StepBounds};
 
 /// The most solver steps one `advance_to` may take (a bound on its loop: at the default step
@@ -263,10 +263,17 @@ impl Simulator {
         // step left since is a new key).
         if self.deferred.is_empty() {
             if let Some(key) = self.inside_step() {
-                if let Some(written) = self.reads.settle_at(key, self.t) {
-                    self.summary_asked = true;
-                    self.settles_only = true;
-                    return (written, self.t.is_finite());
+                match self.reads.settle_at(key, self.t) {
+                    Settle::Done(written) => {
+                        self.summary_asked = true;
+                        self.settles_only = true;
+                        return (written, self.t.is_finite());
+                    }
+                    Settle::Open => {
+                        self.summary_asked = true;
+                        return self.read_summary_open();
+                    }
+                    Settle::Other => {}
                 }
             }
         }
@@ -288,38 +295,44 @@ impl Simulator {
     #[inline(never)]
     fn read_summary_made(&mut self) -> (Quantities, bool) {
         self.take_in_deferred();
-        self.settles_only = false;
         if let Some(key) = self.inside_step() {
             // Not the common read (tried first, and taking in deferred steps makes new
             // records).
-            let summary = &self.summary;
             let bounds = &mut self.reads;
-            bounds.for_step(key, &self.watched, &self.solver);
-            bounds.classify(summary);
-            let (written, open) = summary.figures_by_bounds(bounds, self.t);
-            if !open.is_empty() {
-                let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
-                let mut exact = |t: f64, y: &State| seg.rhs(t, y);
-                let (f, dense) = (&self.watched, &self.solver);
-                summary.figures_along(f, dense, bounds, self.t, &mut exact, open);
-            }
-            // Written: all of them, or the read's time (a settling time) and the figures of
-            // the quantities taken in on their polynomials.
-            let finite = if written == Quantities::ALL {
-                bounds.figures_finite()
-            } else {
-                // Only settling times moved if no quantity was taken in on its polynomial.
-                self.settles_only = open.is_empty();
-                self.t.is_finite() && bounds.figures_finite_of(open)
-            };
-            if !finite {
-                bounds.forget_figures();
-            }
-            return (written, finite);
+            bounds.for_step(key, &self.watched, &self.solver, &self.summary);
+            return self.read_summary_open();
         }
+        self.settles_only = false;
         let all = self.summary();
         self.reads.set_figures(&all);
         (Quantities::ALL, self.reads.figures_finite())
+    }
+
+    /// A read inside the step whose bounds are made for the records, by the bounds and on
+    /// the polynomials of the quantities they leave open.
+    #[inline(never)]
+    fn read_summary_open(&mut self) -> (Quantities, bool) {
+        let (summary, bounds) = (&self.summary, &mut self.reads);
+        let (written, open) = summary.figures_by_bounds(bounds, self.t);
+        if !open.is_empty() {
+            let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
+            let mut exact = |t: f64, y: &State| seg.rhs(t, y);
+            let (f, dense) = (&self.watched, &self.solver);
+            summary.figures_along(f, dense, bounds, self.t, &mut exact, open);
+        }
+        // Written: all of them, or the read's time (a settling time) and the figures of
+        // the quantities taken in on their polynomials.
+        let finite = if written == Quantities::ALL {
+            bounds.figures_finite()
+        } else {
+            self.t.is_finite() && bounds.figures_finite_of(open)
+        };
+        // Only settling times moved if no quantity was taken in on its polynomial.
+        self.settles_only = written != Quantities::ALL && open.is_empty();
+        if !finite {
+            bounds.forget_figures();
+        }
+        (written, finite)
     }
 
     /// Whether the last read ([`Simulator::read_summary`]) moved no figure but settling

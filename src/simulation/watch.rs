@@ -6,7 +6,8 @@
 use crate::model::kinematics::{PHI_P, PHI_V, Y_P};
 use crate::model::{Inputs, Model, State, STATES};
 use crate::solver::extrema::{
-    Along, Dense, Figure, Known, Linear, Measure, Point, Record, Roots, Track, SETTLING_SHARE,
+    Along, Dense, Figure, Known, Linear, Measure, Point, Record, Roots, Spread, Track,
+    SETTLING_SHARE,
 };
 
 /// The watched quantities, in the order of the summary table.
@@ -206,7 +207,7 @@ impl Summary {
 
     /// The figures at `t` inside a step whose bounds of each |f| are `bounds`, from the
     /// records at the step's start (these; `bounds` classified for them,
-    /// [`StepBounds::classify`]), for the quantities whose records the bounds settle:
+    /// [`StepBounds::for_step`]), for the quantities whose records the bounds settle:
     /// below 0.99 of its peak throughout, a quantity neither sets a peak nor (a uses-rate one)
     /// calls for the exact rate (and one whose settling is not tracked keeps its records);
     /// inside the band throughout, a settling time stays; outside it throughout, the settling
@@ -292,6 +293,18 @@ impl Summary {
     }
 }
 
+/// What [`StepBounds::settle_at`] made of a read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Settle {
+    /// Written: the figures of these quantities moved (settling times only).
+    Done(Quantities),
+    /// Nothing written: the read is of the step and records of the last one, whose
+    /// figures the bounds hold, but some quantity is left to the point.
+    Open,
+    /// Nothing written: another step or other records, or figures not held.
+    Other,
+}
+
 /// What a stretch inside one step must do with each quantity: take it in on the dense output
 /// (`take_in`), or give it the stretch's end as its settling time (`above`: at or above the
 /// band throughout); the others keep their records.
@@ -366,10 +379,10 @@ pub struct StepBounds {
     /// What they were made for.
     key: Option<StepKey>,
     /// The Bernstein bounds (lower, upper), made by the classification only for the
-    /// quantities the coarse bounds (Σ |c_j| of each polynomial) leave open.
+    /// quantities the coarse bounds ([`Linear::spread_bounds`]) leave open.
     abs: [(f64, f64); WATCHED],
-    coarse: [f64; WATCHED],
-    /// Each quantity along the step, and the roots reads have located on it.
+    /// Each quantity along the step (made only for those the coarse bounds leave open:
+    /// those in `above_if` or `open` among them), and the roots reads have located on it.
     pub along: [Along; WATCHED],
     roots: [Roots; WATCHED],
     /// The quantities whose roots are this step's (the others' are cleared when first used).
@@ -406,13 +419,15 @@ impl StepBounds {
     /// throughout become `t`, the other figures stay; returns those quantities (the figures
     /// written). None, and nothing written, otherwise.
     #[inline]
-    pub fn settle_at(&mut self, key: StepKey, t: f64) -> Option<Quantities> {
-        let same = self.key == Some(key) && self.figures_whole;
-        if !same || !self.above_if.union(self.open).is_empty() {
-            return None;
+    pub fn settle_at(&mut self, key: StepKey, t: f64) -> Settle {
+        if self.key != Some(key) || !self.figures_whole {
+            return Settle::Other;
+        }
+        if !self.above_if.union(self.open).is_empty() {
+            return Settle::Open;
         }
         self.settle_above(t);
-        Some(self.above)
+        Settle::Done(self.above)
     }
 
     /// The settling times of the quantities at or above the band throughout become `t`.
@@ -422,74 +437,91 @@ impl StepBounds {
         }
     }
 
-    /// The bounds for the step `key` of `dense` under functionals `f`, made if not held.
+    /// The bounds for the step `key` of `dense` under functionals `f`, classified for reads
+    /// inside the step from the records `start` at its start ([`Summary::figures_by_bounds`]),
+    /// made if not held (for the step and records of their key).
     #[inline]
-    pub fn for_step(&mut self, key: StepKey, f: &Functionals, dense: &dyn Dense<STATES>) {
+    pub fn for_step(
+        &mut self,
+        key: StepKey,
+        f: &Functionals,
+        dense: &dyn Dense<STATES>,
+        start: &Summary,
+    ) {
         if self.key != Some(key) {
-            self.make(key, f, dense);
+            self.make(key, f, dense, start);
         }
     }
 
-    /// Each quantity along the step, and its coarse bound: from the step's coefficient rows
-    /// (a step with a dense output), else from the components one by one (two loops: one
-    /// with the branch inside reads 7 k instructions more a launch).
-    #[inline(always)]
-    fn make(&mut self, key: StepKey, f: &Functionals, dense: &dyn Dense<STATES>) {
+    /// Classifies each quantity: by the coarse bounds of how far the components it uses
+    /// spread along the step ([`Linear::spread_bounds`]) where they settle it (below 0.99 of
+    /// the peak, and for one that settles, inside the band or at or above it throughout), as
+    /// its Bernstein bounds would; else its polynomial along the step is made (from the
+    /// step's coefficient rows; from the components one by one where the step has none) and
+    /// its Bernstein bounds classify it.
+    #[inline(never)]
+    fn make(&mut self, key: StepKey, f: &Functionals, dense: &dyn Dense<STATES>, start: &Summary) {
+        (self.above, self.above_if, self.open) = Default::default();
         if let Some((t0, h, d)) = dense.coefficients() {
+            let spread = Spread::of(h, d);
             for (k, w) in f.iter().enumerate() {
-                let a = w.along_coefficients(t0, h, d);
-                self.coarse[k] = a.poly.coarse_bound();
-                self.along[k] = a;
+                let coarse = w.spread_bounds(&spread);
+                if !self.settled_by(k, &start.records[k], coarse) {
+                    self.along[k] = w.along_coefficients(t0, h, d);
+                    self.classify_along(k, &start.records[k]);
+                }
             }
         } else {
             for (k, w) in f.iter().enumerate() {
-                let a = w.along_on(dense);
-                self.coarse[k] = a.poly.coarse_bound();
-                self.along[k] = a;
+                self.along[k] = w.along_on(dense);
+                self.classify_along(k, &start.records[k]);
             }
         }
         self.key = Some(key);
         self.roots_made = Quantities::default();
-        self.classified = false;
-        self.figures_whole = false;
-    }
-
-    /// Classifies each quantity for reads inside the step from the records `start` at its
-    /// start ([`Summary::figures_by_bounds`]), unless done since the bounds were made (for
-    /// the step and records of their key).
-    #[inline]
-    pub fn classify(&mut self, start: &Summary) {
-        if !self.classified {
-            self.classify_for(start);
-        }
-    }
-
-    fn classify_for(&mut self, start: &Summary) {
-        (self.above, self.above_if, self.open) = Default::default();
-        for (k, r) in start.records.iter().enumerate() {
-            let band = SETTLING_SHARE * r.peak.abs();
-            // The coarse bound first: it settles most quantities (below 0.99 of the peak,
-            // and for one that settles inside the band), as the Bernstein one would.
-            let c = self.coarse[k];
-            let settles = Watched::ALL[k].settles();
-            if (!settles && c <= 0.99 * r.peak) || (settles && c * (1.0 + MARGIN) < band) {
-                continue;
-            }
-            self.abs[k] = self.along[k].poly.bounds_with(c);
-            let (lo, hi) = self.abs[k];
-            if hi.is_nan() || hi > 0.99 * r.peak {
-                self.open.insert(k);
-            } else if !settles || hi * (1.0 + MARGIN) < band {
-            } else if lo >= band * (1.0 + MARGIN) {
-                self.above.insert(k);
-            } else {
-                self.above_if.insert(k);
-                self.band[k] = band * (1.0 + MARGIN);
-            }
-        }
         self.classified = true;
         self.figures_whole = false;
         self.start_made = Quantities::default();
+    }
+
+    /// Whether the coarse bounds (lower, upper) of |f| settle quantity `k` from the record
+    /// `r` (it is then in `above` or in none of the sets).
+    #[inline(always)]
+    fn settled_by(&mut self, k: usize, r: &Record, (lo, hi): (f64, f64)) -> bool {
+        let below_peak = hi <= 0.99 * r.peak; // not for a bound that is NaN
+        if !below_peak {
+            return false;
+        }
+        if !Watched::ALL[k].settles() {
+            return true;
+        }
+        let band = SETTLING_SHARE * r.peak.abs();
+        if hi * (1.0 + MARGIN) < band {
+            return true;
+        }
+        if lo >= band * (1.0 + MARGIN) {
+            self.above.insert(k);
+            return true;
+        }
+        false
+    }
+
+    /// Classifies quantity `k` from the record `r` by the Bernstein bounds of its
+    /// polynomial along the step.
+    fn classify_along(&mut self, k: usize, r: &Record) {
+        let band = SETTLING_SHARE * r.peak.abs();
+        let settles = Watched::ALL[k].settles();
+        self.abs[k] = self.along[k].poly.bounds();
+        let (lo, hi) = self.abs[k];
+        if hi.is_nan() || hi > 0.99 * r.peak {
+            self.open.insert(k);
+        } else if !settles || hi * (1.0 + MARGIN) < band {
+        } else if lo >= band * (1.0 + MARGIN) {
+            self.above.insert(k);
+        } else {
+            self.above_if.insert(k);
+            self.band[k] = band * (1.0 + MARGIN);
+        }
     }
 
     /// The figures of the last read (each at its place, [`Summary::slot`]).
@@ -547,7 +579,6 @@ impl Default for StepBounds {
         Self {
             key: None,
             abs: [(0.0, 0.0); WATCHED],
-            coarse: [0.0; WATCHED],
             along: [Along::constant(0.0, 0.0); WATCHED],
             roots: [Roots::default(); WATCHED],
             roots_made: Quantities::default(),

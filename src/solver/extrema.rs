@@ -122,6 +122,35 @@ impl<const N: usize> Linear<N> {
         self.nb > 0
     }
 
+    /// Bounds (lower, upper) of |f| along the step whose components spread as `s`: the
+    /// value at its start, less and plus how far the components it uses can move (with a
+    /// margin for the rounding of both, a few ulps of their sum); a lower bound below zero
+    /// says nothing. Coarser than the bounds of the quantity's own polynomial, and free of
+    /// making it.
+    #[inline(always)]
+    pub fn spread_bounds(&self, s: &Spread<N>) -> (f64, f64) {
+        let (v, var) = match self.shape {
+            Shape::State(k) => (s.start[k], s.var[k]),
+            Shape::Rate(k) => (s.rate_start[k], s.rate_var[k]),
+            Shape::Sparse(idx, coef) => {
+                let v = self.c + sparse_dot_of(&idx, &coef, &s.start);
+                let var = (coef[0].abs() * s.var[idx[0]] + coef[1].abs() * s.var[idx[1]])
+                    + (coef[2].abs() * s.var[idx[2]] + coef[3].abs() * s.var[idx[3]]);
+                (v, var)
+            }
+            Shape::General => {
+                let (mut v, mut var) = (self.c, 0.0);
+                for k in 0..N {
+                    v += self.a[k] * s.start[k] + self.b[k] * s.rate_start[k];
+                    var += self.a[k].abs() * s.var[k] + self.b[k].abs() * s.rate_var[k];
+                }
+                (v, var)
+            }
+        };
+        let margin = 16.0 * f64::EPSILON * (v.abs() + var) + f64::MIN_POSITIVE;
+        (v.abs() - var - margin, v.abs() + var + margin)
+    }
+
     /// The quantity along a step of `dense` (alone: each component it uses made for it).
     pub fn along_on(&self, dense: &dyn Dense<N>) -> Along {
         self.along_with(|k| dense.component(k))
@@ -164,6 +193,42 @@ impl<const N: usize> Linear<N> {
     }
 }
 
+/// How far each component of the state, and of its rate, can move along one step: from the
+/// step's monomial coefficients d (component k is Σ_j d[j][k] s^j for s in [0, 1]), its
+/// value at the start and Σ_{j≥1} |d[j][k]|, a bound of |y_k(s) − y_k(0)| on the step;
+/// for the rate (Σ_j j d[j][k] s^(j−1) / h) the same. A quantity's bounds from these
+/// ([`Linear::spread_bounds`]) need no polynomial of its own.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Spread<const N: usize> {
+    start: [f64; N],
+    var: [f64; N],
+    rate_start: [f64; N],
+    rate_var: [f64; N],
+}
+
+impl<const N: usize> Spread<N> {
+    /// The spread of the step of length `h` whose coefficient rows are `d`.
+    #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // component k of each row, into four arrays
+    pub fn of(h: f64, d: &[SVector<f64, N>; TERMS]) -> Self {
+        let per_h = 1.0 / h;
+        let mut out = Self {
+            start: [0.0; N],
+            var: [0.0; N],
+            rate_start: [0.0; N],
+            rate_var: [0.0; N],
+        };
+        for k in 0..N {
+            let c: [f64; TERMS] = std::array::from_fn(|j| d[j][k]);
+            out.start[k] = c[0];
+            out.var[k] = (c[1].abs() + c[2].abs()) + (c[3].abs() + c[4].abs());
+            out.rate_start[k] = c[1] * per_h;
+            out.rate_var[k] = (2.0 * c[2].abs() + 3.0 * c[3].abs() + 4.0 * c[4].abs()) * per_h;
+        }
+        out
+    }
+}
+
 /// Σ coef_j · y[idx_j].
 #[inline(always)]
 fn sparse_dot<const N: usize>(
@@ -171,6 +236,12 @@ fn sparse_dot<const N: usize>(
     coef: &[f64; SPARSE],
     y: &SVector<f64, N>,
 ) -> f64 {
+    (coef[0] * y[idx[0]] + coef[1] * y[idx[1]]) + (coef[2] * y[idx[2]] + coef[3] * y[idx[3]])
+}
+
+/// Σ coef_j · y[idx_j] over an array.
+#[inline(always)]
+fn sparse_dot_of<const N: usize>(idx: &[usize; SPARSE], coef: &[f64; SPARSE], y: &[f64; N]) -> f64 {
     (coef[0] * y[idx[0]] + coef[1] * y[idx[1]]) + (coef[2] * y[idx[2]] + coef[3] * y[idx[3]])
 }
 
@@ -544,6 +615,57 @@ impl Record {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The spread bounds hold |f| along a step for every shape of quantity (a component,
+    /// a component's rate, a sparse and a general combination with a constant): at 2001
+    /// points s of [0, 1] its value on its own polynomial (Horner's rule) lies between
+    /// them, on 200 steps of random coefficient rows whose terms range over ten orders of
+    /// magnitude. And they are the polynomial's Σ |c_j| where that is the same sum (a
+    /// component, and its rate), to rounding, so no looser than the coarse bound they
+    /// replace. (Fails if a term's spread is left out or a rate's weights j are not applied.)
+    #[test]
+    fn spread_bounds_hold_the_quantity_along_the_step() {
+        const N: usize = 8;
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut uniform = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut a = SVector::<f64, N>::zeros();
+        let mut b = SVector::<f64, N>::zeros();
+        a[1] = -3.0;
+        a[4] = 0.5;
+        a[6] = 2.0;
+        b[2] = 1.5;
+        b[7] = -0.25;
+        let quantities = [
+            Linear::state(3),
+            Linear::rate(5),
+            Linear::new(a, SVector::zeros(), 4.0),
+            Linear::new(a, b, -1.0),
+        ];
+        for _ in 0..200 {
+            let h = 1e-3 + 0.05 * uniform();
+            let d: [SVector<f64, N>; TERMS] = std::array::from_fn(|_| {
+                SVector::from_fn(|_, _| (uniform() - 0.5) * 10f64.powf(10.0 * uniform() - 5.0))
+            });
+            let spread = Spread::of(h, &d);
+            for q in &quantities {
+                let (lo, hi) = q.spread_bounds(&spread);
+                let along = q.along_coefficients(0.2, h, &d);
+                for i in 0..=2000 {
+                    let v = along.poly.value(i as f64 / 2000.0).abs();
+                    assert!(lo <= v && v <= hi, "{lo} <= {v} <= {hi} for {q:?}");
+                }
+                if matches!(q.shape, Shape::State(_) | Shape::Rate(_)) {
+                    let sum = along.poly.coarse_bound();
+                    assert!((hi - sum).abs() <= 1e-12 * sum, "{hi} vs {sum}");
+                }
+            }
+        }
+    }
 
     /// One pass of Horner's rule gives f and f' of a quantity along a step: those of its
     /// polynomial in factored form, p(s) = (s − 1)(s + 2)(s − 1/2)(s + 3) with s = (t − t0)/h,
