@@ -1,7 +1,7 @@
 //! What the summary outputs take in later: the stretches of the steps the solver has left
-//! and the points it restarted from, kept in order in room made once (none is made while
-//! stepping) and taken in when the summary is asked for, so that a launch whose summary
-//! nobody reads takes in none.
+//! and the points it restarted from, kept in order in room reserved once (nothing is
+//! allocated while stepping) and taken in when the summary is asked for, so that a launch
+//! whose summary nobody reads takes in none.
 
 use super::watch::{Functionals, Settled, Summary};
 use super::{segment, watch};
@@ -9,83 +9,91 @@ use crate::model::{Inputs, Model, Phase, Piece, State, STATES};
 use crate::solver::extrema::Point;
 use crate::solver::{DenseStep, StepView};
 
-/// One thing the summary takes in later, under the inputs in force when it is taken in
-/// (those it was kept under: a change of the inputs takes in what is kept first).
+/// What one slot of the room holds (with its step).
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[allow(clippy::large_enum_variant)] // in a room made once: boxing would allocate a step
-pub(super) enum Entry {
-    /// The stretch of a step up to the solver's point in it, and the segment the step was
-    /// taken on.
-    Stretch {
-        step: DenseStep<STATES>,
-        phase: Phase,
-        piece: Piece,
-    },
-    /// A restart's point (t, x, x'): the records end there, and take it in.
-    Restart { t: f64, x: State, dx: State },
+enum Entry {
+    /// The stretch of the slot's step up to the solver's point in it, and the segment the
+    /// step was taken on.
+    Stretch { phase: Phase, piece: Piece },
+    /// A restart's point (t, x, x'), the slot's step of no length ([`DenseStep::point`]):
+    /// the records end there, and take it in.
+    Restart,
 }
 
-/// The entries kept, in order, in a fixed room.
-#[derive(Clone, Debug, Default)]
+/// The entries kept, in order, in a fixed room: its memory reserved once, each slot written
+/// when it is first used and reused after [`Deferred::clear`], so that keeping an entry
+/// never allocates. Each is taken in under the inputs in force when it is taken in (those
+/// it was kept under: a change of the inputs takes in what is kept first).
+#[derive(Debug, Default)]
 pub(super) struct Deferred {
-    slots: Vec<Entry>,
+    /// The steps of the slots used so far (the capacity is the room).
+    steps: Vec<DenseStep<STATES>>,
+    /// What the slots used so far hold (the capacity is the room).
+    entries: Vec<Entry>,
+    /// How many entries there is room for.
+    room: usize,
+    /// How many of the slots hold entries.
     len: usize,
 }
 
 impl Deferred {
     /// Room for `n` entries (none by default: each is taken in at once).
     pub fn with_room(n: usize) -> Self {
-        let empty = Entry::Stretch {
-            step: DenseStep::default(),
-            phase: Phase::default(),
-            piece: Piece::default(),
-        };
         Self {
-            slots: vec![empty; n],
+            steps: Vec::with_capacity(n),
+            entries: Vec::with_capacity(n),
+            room: n,
             len: 0,
         }
     }
 
     pub fn has_room(&self) -> bool {
-        self.len < self.slots.len()
+        self.len < self.room
     }
 
     pub fn is_empty(&self) -> bool {
         self.len == 0
     }
 
-    /// Keeps a restart's point (where there is room, [`Deferred::has_room`]; else it is
-    /// dropped).
-    pub fn push_restart(&mut self, t: f64, x: State, dx: State) {
-        if let Some(slot) = self.slots.get_mut(self.len) {
-            *slot = Entry::Restart { t, x, dx };
-            self.len += 1;
-        }
-    }
-
-    /// Keeps the stretch of the step `view` (where there is room; else it is dropped),
-    /// copied in place where the slot held a stretch before.
+    /// Keeps `entry` with the step `make` gives (or writes into the slot's step, where the
+    /// slot was used before) in the next slot, where there is room ([`Deferred::has_room`];
+    /// else it is dropped). Inside the capacity reserved with the room: no allocation.
     #[inline(always)]
-    pub fn push_stretch(&mut self, view: &StepView<'_, STATES>, phase: Phase, piece: Piece) {
-        let Some(slot) = self.slots.get_mut(self.len) else {
+    fn push(
+        &mut self,
+        entry: Entry,
+        make: impl FnMut() -> DenseStep<STATES>,
+        write: impl FnOnce(&mut DenseStep<STATES>),
+    ) {
+        if !self.has_room() {
             return;
-        };
-        match slot {
-            Entry::Stretch {
-                step,
-                phase: p,
-                piece: q,
-            } => {
-                step.copy_from(view);
-                (*p, *q) = (phase, piece);
+        }
+        match self.steps.get_mut(self.len) {
+            Some(step) => {
+                write(step);
+                self.entries[self.len] = entry;
             }
-            Entry::Restart { .. } => {
-                let mut step = DenseStep::default();
-                step.copy_from(view);
-                *slot = Entry::Stretch { step, phase, piece };
+            None => {
+                self.steps.resize_with(self.len + 1, make);
+                self.entries.push(entry);
             }
         }
         self.len += 1;
+    }
+
+    /// Keeps a restart's point (where there is room, [`Deferred::has_room`]; else it is
+    /// dropped).
+    pub fn push_restart(&mut self, t: f64, x: State, dx: State) {
+        let point = move || DenseStep::point(t, x, dx);
+        self.push(Entry::Restart, point, |step| *step = point());
+    }
+
+    /// Keeps the stretch of the step `view` (where there is room; else it is dropped),
+    /// copied in place where the slot was used before.
+    #[inline(always)]
+    pub fn push_stretch(&mut self, view: &StepView<'_, STATES>, phase: Phase, piece: Piece) {
+        let entry = Entry::Stretch { phase, piece };
+        self.push(entry, || DenseStep::of(view), |step| step.copy_from(view));
     }
 
     /// Forgets the entries (the room stays).
@@ -102,9 +110,9 @@ impl Deferred {
         inputs: &Inputs,
         watched: &Functionals,
     ) {
-        for entry in &self.slots[..self.len] {
+        for (entry, step) in self.entries[..self.len].iter().zip(&self.steps) {
             match entry {
-                Entry::Stretch { step, phase, piece } => {
+                Entry::Stretch { phase, piece } => {
                     let seg = segment(model, *phase, inputs, *piece);
                     let step = step.view();
                     watch(
@@ -116,12 +124,9 @@ impl Deferred {
                         Settled::NOTHING,
                     );
                 }
-                Entry::Restart { t, x, dx } => {
-                    let p = Point {
-                        t: *t,
-                        y: x,
-                        dy: dx,
-                    };
+                Entry::Restart => {
+                    let (t, y, dy) = step.at();
+                    let p = Point { t, y, dy };
                     summary.restart(watched, &p);
                 }
             }

@@ -142,6 +142,39 @@ impl<const N: usize> Default for DenseStep<N> {
 }
 
 impl<const N: usize> DenseStep<N> {
+    /// A copy of the step `v`.
+    #[inline(always)]
+    pub fn of(v: &StepView<'_, N>) -> Self {
+        Self {
+            t_prev: v.t_prev,
+            h_prev: v.h_prev,
+            h_used: v.h_used,
+            t_end: v.t_end,
+            d: *v.d,
+            t: v.t,
+            y: *v.y,
+            f: *v.f,
+        }
+    }
+
+    /// A step of no length at `t`, the state `y` and its rate `f` there.
+    pub fn point(t: f64, y: SVector<f64, N>, f: SVector<f64, N>) -> Self {
+        Self {
+            t_prev: t,
+            t_end: t,
+            t,
+            y,
+            f,
+            ..Self::default()
+        }
+    }
+
+    /// (t, y, y') of a step of no length ([`DenseStep::point`]); of another step, its
+    /// point.
+    pub fn at(&self) -> (f64, &SVector<f64, N>, &SVector<f64, N>) {
+        (self.t, &self.y, &self.f)
+    }
+
     /// Becomes a copy of the step `v` (in place: one copy of its numbers).
     #[inline(always)]
     pub fn copy_from(&mut self, v: &StepView<'_, N>) {
