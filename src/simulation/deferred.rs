@@ -55,45 +55,39 @@ impl Deferred {
         self.len == 0
     }
 
-    /// Keeps `entry` with the step `make` gives (or writes into the slot's step, where the
-    /// slot was used before) in the next slot, where there is room ([`Deferred::has_room`];
-    /// else it is dropped). Inside the capacity reserved with the room: no allocation.
+    /// Keeps `entry` in the next slot, its step written by `write`, where there is room
+    /// ([`Deferred::has_room`]; else it is dropped): a slot used before, or a new one inside
+    /// the capacity reserved with the room (no allocation).
     #[inline(always)]
-    fn push(
-        &mut self,
-        entry: Entry,
-        make: impl FnMut() -> DenseStep<STATES>,
-        write: impl FnOnce(&mut DenseStep<STATES>),
-    ) {
+    fn push(&mut self, entry: Entry, write: impl FnOnce(&mut DenseStep<STATES>)) {
         if !self.has_room() {
             return;
         }
-        match self.steps.get_mut(self.len) {
-            Some(step) => {
-                write(step);
-                self.entries[self.len] = entry;
-            }
-            None => {
-                self.steps.resize_with(self.len + 1, make);
-                self.entries.push(entry);
-            }
+        if self.len == self.steps.len() {
+            self.steps.resize_with(self.len + 1, DenseStep::default);
+            self.entries.push(entry);
         }
-        self.len += 1;
+        if let (Some(step), Some(e)) =
+            (self.steps.get_mut(self.len), self.entries.get_mut(self.len))
+        {
+            write(step);
+            *e = entry;
+            self.len += 1;
+        }
     }
 
     /// Keeps a restart's point (where there is room, [`Deferred::has_room`]; else it is
     /// dropped).
     pub fn push_restart(&mut self, t: f64, x: State, dx: State) {
-        let point = move || DenseStep::point(t, x, dx);
-        self.push(Entry::Restart, point, |step| *step = point());
+        self.push(Entry::Restart, |step| *step = DenseStep::point(t, x, dx));
     }
 
     /// Keeps the stretch of the step `view` (where there is room; else it is dropped),
-    /// copied in place where the slot was used before.
+    /// copied in place.
     #[inline(always)]
     pub fn push_stretch(&mut self, view: &StepView<'_, STATES>, phase: Phase, piece: Piece) {
         let entry = Entry::Stretch { phase, piece };
-        self.push(entry, || DenseStep::of(view), |step| step.copy_from(view));
+        self.push(entry, |step| step.copy_from(view));
     }
 
     /// Forgets the entries (the room stays).

@@ -142,21 +142,6 @@ impl<const N: usize> Default for DenseStep<N> {
 }
 
 impl<const N: usize> DenseStep<N> {
-    /// A copy of the step `v`.
-    #[inline(always)]
-    pub fn of(v: &StepView<'_, N>) -> Self {
-        Self {
-            t_prev: v.t_prev,
-            h_prev: v.h_prev,
-            h_used: v.h_used,
-            t_end: v.t_end,
-            d: *v.d,
-            t: v.t,
-            y: *v.y,
-            f: *v.f,
-        }
-    }
-
     /// A step of no length at `t`, the state `y` and its rate `f` there.
     pub fn point(t: f64, y: SVector<f64, N>, f: SVector<f64, N>) -> Self {
         Self {
