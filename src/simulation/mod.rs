@@ -314,18 +314,19 @@ impl Simulator {
     fn read_summary_open(&mut self) -> (Quantities, bool) {
         let (summary, bounds) = (&self.summary, &mut self.reads);
         let (written, open) = summary.figures_by_bounds(bounds, self.t);
+        let mut open_finite = true;
         if !open.is_empty() {
             let seg = segment(&self.model, self.phase, &self.inputs, self.piece);
             let mut exact = |t: f64, y: &State| seg.rhs(t, y);
             let (f, dense) = (&self.watched, &self.solver);
-            summary.figures_along(f, dense, bounds, self.t, &mut exact, open);
+            open_finite = summary.figures_along(f, dense, bounds, self.t, &mut exact, open);
         }
         // Written: all of them, or the read's time (a settling time) and the figures of
         // the quantities taken in on their polynomials.
         let finite = if written == Quantities::ALL {
             bounds.figures_finite()
         } else {
-            self.t.is_finite() && bounds.figures_finite_of(open)
+            self.t.is_finite() && open_finite
         };
         // Only settling times moved if no quantity was taken in on its polynomial.
         self.settles_only = written != Quantities::ALL && open.is_empty();

@@ -245,8 +245,10 @@ impl Summary {
     }
 
     /// The figures at `t` inside the step of the quantities in `which` (those the bounds
-    /// leave open, [`Summary::figures_by_bounds`]), into the bounds' figures.
+    /// leave open, [`Summary::figures_by_bounds`]), into the bounds' figures; whether all
+    /// of them are finite.
     #[inline(always)]
+    #[allow(clippy::eq_op)] // v − v: NaN for inf and NaN, 0 for a finite v
     pub fn figures_along(
         &self,
         f: &Functionals,
@@ -255,7 +257,9 @@ impl Summary {
         t: f64,
         exact: &mut dyn FnMut(f64, &State) -> State,
         which: Quantities,
-    ) {
+    ) -> bool {
+        // v − v is 0 for a finite v and NaN otherwise (as `fmi::all_finite`).
+        let mut probe = 0.0;
         for k in which.iter() {
             let a = &bounds.along[k];
             // The start is the same for every read from these records (made once).
@@ -278,8 +282,12 @@ impl Summary {
             };
             let mut record = self.records[k];
             record.step(&f[k], Watched::ALL[k].track(), ends, dense, known, exact);
-            bounds.figures[3 * k..3 * k + 3].copy_from_slice(&record.figures());
+            let figures = record.figures();
+            bounds.figures[3 * k..3 * k + 3].copy_from_slice(&figures);
+            probe += (figures[0] - figures[0]) + (figures[1] - figures[1]);
+            probe += figures[2] - figures[2];
         }
+        probe == 0.0
     }
 
     /// Whether the records are possible ones: each valid up to `until`, which lies within
@@ -532,18 +540,6 @@ impl StepBounds {
     /// Whether every figure held is finite.
     pub fn figures_finite(&self) -> bool {
         fmi::all_finite(&self.figures)
-    }
-
-    /// Whether the figures held of the quantities `which` are finite (v - v is 0 only for a
-    /// finite v: one sum, as `fmi::all_finite`).
-    #[allow(clippy::eq_op)] // the point: v - v is NaN for inf and NaN, 0 for a finite v
-    pub fn figures_finite_of(&self, which: Quantities) -> bool {
-        let mut probe = 0.0;
-        for k in which.iter() {
-            let [a, b, c] = [0, 1, 2].map(|i| self.figures[3 * k + i]);
-            probe += (a - a) + (b - b) + (c - c);
-        }
-        probe == 0.0
     }
 
     /// What the bounds settle of a stretch from where the records stand to a time inside the
