@@ -396,7 +396,7 @@ pub struct StepBounds {
     /// The quantities whose roots are this step's (the others' are cleared when first used).
     roots_made: Quantities,
     /// What the bounds settle of the records at a read inside the step, for records with the
-    /// peaks at the step's start, if `classified` (all it depends on; the peak, and so the
+    /// peaks at the step's start, once made for a key (all it depends on; the peak, and so the
     /// band, stays below 0.99 of the peak): a quantity in none of the sets keeps its records
     /// (it settles and lies inside the band throughout, or it does not settle,
     /// [`Watched::settles`]); `above`, at or above the band throughout (the settling
@@ -407,7 +407,6 @@ pub struct StepBounds {
     above_if: Quantities,
     open: Quantities,
     band: [f64; WATCHED],
-    classified: bool,
     /// The figures the last read left ([`Summary::figures_by_bounds`]), and whether all of
     /// them were made under the present classification (not once the bounds are made or
     /// classified again, nor after a read outside a step or of figures not all finite).
@@ -425,7 +424,8 @@ impl StepBounds {
     /// step and records, where the bounds leave no quantity open, not even at some point
     /// (none in `above_if` or `open`): the settling times of those at or above the band
     /// throughout become `t`, the other figures stay; returns those quantities (the figures
-    /// written). None, and nothing written, otherwise.
+    /// written). Nothing written otherwise: [`Settle::Open`] for a read of the same step and
+    /// records that leaves some quantity to the point, [`Settle::Other`] for any other.
     #[inline]
     pub fn settle_at(&mut self, key: StepKey, t: f64) -> Settle {
         if self.key != Some(key) || !self.figures_whole {
@@ -487,7 +487,6 @@ impl StepBounds {
         }
         self.key = Some(key);
         self.roots_made = Quantities::default();
-        self.classified = true;
         self.figures_whole = false;
         self.start_made = Quantities::default();
     }
@@ -549,7 +548,7 @@ impl StepBounds {
     /// others are taken in ([`Summary::stretch`]). Nothing, unless the bounds are this step's
     /// classified for these records.
     pub fn settled(&self, key: StepKey) -> Settled {
-        if self.key != Some(key) || !self.classified {
+        if self.key != Some(key) {
             return Settled::NOTHING;
         }
         Settled {
@@ -582,7 +581,6 @@ impl Default for StepBounds {
             above_if: Quantities::default(),
             open: Quantities::default(),
             band: [0.0; WATCHED],
-            classified: false,
             figures: [0.0; 3 * WATCHED],
             figures_whole: false,
             start: [(0.0, 0.0, 0.0); WATCHED],

@@ -133,7 +133,7 @@ impl<const N: usize> Linear<N> {
             Shape::State(k) => (s.start[k], s.var[k]),
             Shape::Rate(k) => (s.rate_start[k], s.rate_var[k]),
             Shape::Sparse(idx, coef) => {
-                let v = self.c + sparse_dot_of(&idx, &coef, &s.start);
+                let v = self.c + sparse_dot(&idx, &coef, &s.start);
                 let var = (coef[0].abs() * s.var[idx[0]] + coef[1].abs() * s.var[idx[1]])
                     + (coef[2].abs() * s.var[idx[2]] + coef[3].abs() * s.var[idx[3]]);
                 (v, var)
@@ -229,19 +229,13 @@ impl<const N: usize> Spread<N> {
     }
 }
 
-/// Σ coef_j · y[idx_j].
+/// Σ coef_j · y[idx_j] (y a state, or an array by component).
 #[inline(always)]
-fn sparse_dot<const N: usize>(
+fn sparse_dot(
     idx: &[usize; SPARSE],
     coef: &[f64; SPARSE],
-    y: &SVector<f64, N>,
+    y: &impl std::ops::Index<usize, Output = f64>,
 ) -> f64 {
-    (coef[0] * y[idx[0]] + coef[1] * y[idx[1]]) + (coef[2] * y[idx[2]] + coef[3] * y[idx[3]])
-}
-
-/// Σ coef_j · y[idx_j] over an array.
-#[inline(always)]
-fn sparse_dot_of<const N: usize>(idx: &[usize; SPARSE], coef: &[f64; SPARSE], y: &[f64; N]) -> f64 {
     (coef[0] * y[idx[0]] + coef[1] * y[idx[1]]) + (coef[2] * y[idx[2]] + coef[3] * y[idx[3]])
 }
 
