@@ -34,3 +34,12 @@ done
 valgrind --tool=callgrind --callgrind-out-file=/dev/null --collect-atstart=no \
   --toggle-collect='shorad_launch::simulation::watch' target/release/examples/work "$so" summary 2>&1 \
   | awk '/refs:/ { gsub(",", "", $4); printf "summary  %6.2f million of them making the summary (the same, --toggle-collect=shorad_launch::simulation::watch)\n", $4 / 1e6 }'
+# Where reading the summary outputs at every point costs: all 47 Real outputs read only in a
+# stretch of points (the signals at the others), less the `signals` count above; the first
+# 200 points are the peak-setting part of the launch, where most quantities may set a new
+# peak at every point (the stretch after it includes taking in the steps before it).
+for window in 1:201 201:3001; do
+  valgrind --tool=callgrind --callgrind-out-file=/dev/null --collect-atstart=no \
+    --toggle-collect='fmi2*' target/release/examples/work "$so" "window:$window" 2>&1 \
+    | awk -v w="$window" '/refs:/ { gsub(",", "", $4); printf "window   %6.2f million with every Real output read at points %s only (work ... window:%s)\n", $4 / 1e6, w, w }'
+done

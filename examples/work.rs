@@ -8,7 +8,11 @@
 //!   the last step (the summary outputs are made only when one is read: this is what making
 //!   them costs a launch);
 //! - `sample`: one dispersion sample: instantiate, set the parameters, initialize, one
-//!   fmi2DoStep 0-3 s, read the summary outputs, free.
+//!   fmi2DoStep 0-3 s, read the summary outputs, free;
+//! - `window:FROM:TO`: as `outputs` at the points FROM to TO (step numbers, 1 to 3000, TO
+//!   excluded) and as `signals` at the others: less the `signals` count, what reading the
+//!   summary outputs costs in that stretch of the launch (the summary before the window is
+//!   taken in at its first read).
 //!
 //! Run (benches/run.sh does): valgrind --tool=callgrind --collect-atstart=no
 //! --toggle-collect='fmi2*' target/release/examples/work LIBRARY MODE [RUNS]
@@ -20,7 +24,7 @@ use shorad_launch::model::{Params, PARAMS};
 
 fn main() -> Result<(), String> {
     let mut args = std::env::args().skip(1);
-    let usage = "usage: work LIBRARY launch|outputs|signals|summary|sample [RUNS]";
+    let usage = "usage: work LIBRARY launch|outputs|signals|summary|sample|window:FROM:TO [RUNS]";
     let so = args.next().ok_or(usage)?;
     let mode = args.next().ok_or(usage)?;
     let runs: usize = args
@@ -35,8 +39,26 @@ fn main() -> Result<(), String> {
     let values: Vec<f64> = PARAMS.iter().map(|p| (p.get)(&params)).collect();
     let param_vrs: Vec<u32> = (0..PARAMS.len() as u32).collect();
     let mut out = vec![0.0; all.len()];
+    // The window of points at which `window:FROM:TO` reads every Real output.
+    let window = match mode.strip_prefix("window:").map(|w| w.split_once(':')) {
+        Some(Some((from, to))) => {
+            let bound = |s: &str| s.parse::<usize>().map_err(|e| format!("{usage}: {e}"));
+            Some(bound(from)?..bound(to)?)
+        }
+        Some(None) => return Err(usage.into()),
+        None => None,
+    };
     for _ in 0..runs {
         let mut fmu = Instance::new(&lib, "work", GUID)?;
+        if let Some(window) = &window {
+            fmu.initialize(1e-6, 3.0)?;
+            for k in 1..=3000 {
+                fmu.step_to(k as f64 * 1e-3)?;
+                let read = if window.contains(&k) { &all } else { &signals };
+                fmu.get_real(read, &mut out[..read.len()])?;
+            }
+            continue;
+        }
         match mode.as_str() {
             "launch" | "outputs" | "signals" | "summary" => {
                 let read = match mode.as_str() {
