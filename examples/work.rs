@@ -48,20 +48,14 @@ fn main() -> Result<(), String> {
         Some(None) => return Err(usage.into()),
         None => None,
     };
+    // The workloads of 3000 steps of 1 ms.
+    let steps =
+        window.is_some() || matches!(mode.as_str(), "launch" | "outputs" | "signals" | "summary");
     for _ in 0..runs {
         let mut fmu = Instance::new(&lib, "work", GUID)?;
-        if let Some(window) = &window {
-            fmu.initialize(1e-6, 3.0)?;
-            for k in 1..=3000 {
-                fmu.step_to(k as f64 * 1e-3)?;
-                let read = if window.contains(&k) { &all } else { &signals };
-                fmu.get_real(read, &mut out[..read.len()])?;
-            }
-            continue;
-        }
         match mode.as_str() {
-            "launch" | "outputs" | "signals" | "summary" => {
-                let read = match mode.as_str() {
+            _ if steps => {
+                let fixed = match mode.as_str() {
                     "outputs" => &all[..],
                     "signals" => &signals[..],
                     _ => &[],
@@ -69,6 +63,11 @@ fn main() -> Result<(), String> {
                 fmu.initialize(1e-6, 3.0)?;
                 for k in 1..=3000 {
                     fmu.step_to(k as f64 * 1e-3)?;
+                    let read = match &window {
+                        Some(window) if window.contains(&k) => &all[..],
+                        Some(_) => &signals[..],
+                        None => fixed,
+                    };
                     if !read.is_empty() {
                         fmu.get_real(read, &mut out[..read.len()])?;
                     }
