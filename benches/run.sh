@@ -15,17 +15,20 @@ for run in 1 2 3; do
     | head -n 1
 done
 # The work inside the FMU's binary (instantiate to free), in instructions: callgrind counts
-# them exactly and repeatably, where wall times drift. Five workloads of examples/work.rs on
+# them exactly and repeatably, where wall times drift. Workloads of examples/work.rs on
 # the packaged binary: 3000 x fmi2DoStep(1 ms) at rtol 1e-6; the same with fmi2GetReal of
 # every Real output after each step; the same with every Real output but the summary outputs;
 # the same with the summary outputs read once at the end; one dispersion sample (one
-# fmi2DoStep 0-3 s).
+# fmi2DoStep 0-3 s). Then where reading the summary outputs at every point costs: every Real
+# output read only at points 1-200 (where the peaks are set, most quantities may set a new
+# one at every point), then only at points 201-3000 (which takes in the steps before it
+# first), the others but the summary outputs elsewhere; less the `signals` count.
 cargo build -q --release --example work
 so=target/fmu/unpacked/binaries/linux64/ShoradLaunch.so
-for mode in launch outputs signals summary sample; do
+for mode in launch outputs signals summary sample window:1:201 window:201:3001; do
   valgrind --tool=callgrind --callgrind-out-file=/dev/null --collect-atstart=no \
     --toggle-collect='fmi2*' target/release/examples/work "$so" "$mode" 2>&1 \
-    | awk -v m="$mode" '/refs:/ { gsub(",", "", $4); printf "%-8s %6.2f million instructions in the FMU (valgrind --tool=callgrind --collect-atstart=no --toggle-collect=fmi2* target/release/examples/work %s)\n", m, $4 / 1e6, m }'
+    | awk -v m="$mode" '/refs:/ { gsub(",", "", $4); printf "%-15s %6.2f million instructions in the FMU (valgrind --tool=callgrind --collect-atstart=no --toggle-collect=fmi2* target/release/examples/work %s)\n", m, $4 / 1e6, m }'
 done
 # Of the launch with the summary read at the end, the part spent making the summary (the
 # running peaks, their times and the settling times, taken in from every solver step when a
@@ -33,13 +36,4 @@ done
 # callgrind counting only inside shorad_launch::simulation::watch.
 valgrind --tool=callgrind --callgrind-out-file=/dev/null --collect-atstart=no \
   --toggle-collect='shorad_launch::simulation::watch' target/release/examples/work "$so" summary 2>&1 \
-  | awk '/refs:/ { gsub(",", "", $4); printf "summary  %6.2f million of them making the summary (the same, --toggle-collect=shorad_launch::simulation::watch)\n", $4 / 1e6 }'
-# Where reading the summary outputs at every point costs: all 47 Real outputs read only in a
-# stretch of points (the signals at the others), less the `signals` count above; the first
-# 200 points are the peak-setting part of the launch, where most quantities may set a new
-# peak at every point (the stretch after it includes taking in the steps before it).
-for window in 1:201 201:3001; do
-  valgrind --tool=callgrind --callgrind-out-file=/dev/null --collect-atstart=no \
-    --toggle-collect='fmi2*' target/release/examples/work "$so" "window:$window" 2>&1 \
-    | awk -v w="$window" '/refs:/ { gsub(",", "", $4); printf "window   %6.2f million with every Real output read at points %s only (work ... window:%s)\n", $4 / 1e6, w, w }'
-done
+  | awk '/refs:/ { gsub(",", "", $4); printf "%-15s %6.2f million of them making the summary (the same, --toggle-collect=shorad_launch::simulation::watch)\n", "summary", $4 / 1e6 }'
