@@ -361,14 +361,15 @@ impl Model {
         inp: &Inputs,
         (s, c): (f64, f64),
     ) -> Option<(Vector4<f64>, [f64; 3])> {
-        let p = &self.params;
+        let (p, l) = (&self.params, &self.lumped);
         let w = x[4 + PHI_P];
-        let (m_p, m_v, h) = (p.stand_m, p.sight_m, p.sight_h);
         let [s1, s2, s3] = self.element_forces(x, inp);
-        let f_y = -(m_p + m_v) * p.g + m_v * h * w * w * c - s1 - s2;
-        let f_phi = m_v * p.g * h * s - p.legs_l1 * s1 + p.legs_l2 * s2 + s3;
-        let (a, b, d) = (m_p + m_v, -m_v * h * s, p.stand_j + m_v * h * h);
-        let det = a * d - b * b;
+        // −(m_p + m_v)·g + m_v·h·w²·c − S₁ − S₂ and m_v·g·h·s − l₁·S₁ + l₂·S₂ + S₃.
+        let f_y = -l.weight + l.sight_moment * w * w * c - s1 - s2;
+        let f_phi = l.sight_moment_g * s - p.legs_l1 * s1 + p.legs_l2 * s2 + s3;
+        // The mass matrix [[a, b], [b, d]]: a = m_p + m_v, b = −m_v·h·s, d = J_p + m_v·h².
+        let (a, b, d) = (l.mass, -l.sight_moment * s, l.pitch_inertia);
+        let det = l.product - b * b;
         if !(det > 0.0 && p.sight_j > 0.0) {
             return None;
         }

@@ -108,12 +108,48 @@ impl Preload {
     }
 }
 
+/// The parameter products the closed form after the exit uses at every evaluation
+/// ([`Model::exited_dynamics`]), made once, each as the equations write it (the same
+/// operations in the same order: the same numbers as made in place).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Lumped {
+    /// m_p + m_v, the mass the stand's heave moves.
+    pub mass: f64,
+    /// (m_p + m_v)·g.
+    pub weight: f64,
+    /// m_v·h, the sight's static moment about the hinge.
+    pub sight_moment: f64,
+    /// m_v·g·h.
+    pub sight_moment_g: f64,
+    /// J_p + m_v·h·h, the stand's pitch inertia with the sight.
+    pub pitch_inertia: f64,
+    /// (m_p + m_v)·(J_p + m_v·h·h), the determinant's constant part.
+    pub product: f64,
+}
+
+impl Lumped {
+    pub fn new(p: &Params) -> Self {
+        let mass = p.stand_m + p.sight_m;
+        let sight_moment = p.sight_m * p.sight_h;
+        let pitch_inertia = p.stand_j + sight_moment * p.sight_h;
+        Self {
+            mass,
+            weight: mass * p.g,
+            sight_moment,
+            sight_moment_g: p.sight_m * p.g * p.sight_h,
+            pitch_inertia,
+            product: mass * pitch_inertia,
+        }
+    }
+}
+
 /// A validated parameter set with what follows from it.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Model {
     pub params: Params,
     pub schedule: Schedule,
     pub preload: Preload,
+    pub lumped: Lumped,
 }
 
 impl Model {
@@ -123,6 +159,7 @@ impl Model {
             params,
             schedule: Schedule::new(&params),
             preload: Preload::new(&params),
+            lumped: Lumped::new(&params),
         })
     }
 
