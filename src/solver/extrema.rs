@@ -209,23 +209,20 @@ pub struct Spread<const N: usize> {
 impl<const N: usize> Spread<N> {
     /// The spread of the step of length `h` whose coefficient rows are `d`.
     #[inline(always)]
-    #[allow(clippy::needless_range_loop)] // component k of each row, into four arrays
     pub fn of(h: f64, d: &[SVector<f64, N>; TERMS]) -> Self {
         let per_h = 1.0 / h;
-        let mut out = Self {
-            start: [0.0; N],
-            var: [0.0; N],
-            rate_start: [0.0; N],
-            rate_var: [0.0; N],
-        };
-        for k in 0..N {
-            let c: [f64; TERMS] = std::array::from_fn(|j| d[j][k]);
-            out.start[k] = c[0];
-            out.var[k] = (c[1].abs() + c[2].abs()) + (c[3].abs() + c[4].abs());
-            out.rate_start[k] = c[1] * per_h;
-            out.rate_var[k] = (2.0 * c[2].abs() + 3.0 * c[3].abs() + 4.0 * c[4].abs()) * per_h;
+        // Row by row (each a vector over the components), in the order of the sums per
+        // component: (|c1| + |c2|) + (|c3| + |c4|) and (2|c2| + 3|c3| + 4|c4|) / h.
+        let a = d.map(|row| row.abs());
+        let var = (a[1] + a[2]) + (a[3] + a[4]);
+        let rate_var = (a[2] * 2.0 + a[3] * 3.0 + a[4] * 4.0) * per_h;
+        let rate_start = d[1] * per_h;
+        Self {
+            start: d[0].into(),
+            var: var.into(),
+            rate_start: rate_start.into(),
+            rate_var: rate_var.into(),
         }
-        out
     }
 }
 
