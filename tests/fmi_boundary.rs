@@ -1029,6 +1029,111 @@ fn a_get_of_many_references_gives_what_each_alone_gives() {
     free(alone);
 }
 
+/// The outputs that hold still once the missile has left (its exit values, the frozen motor,
+/// the phase), kept from one point to the next after the exit, are at every point those of
+/// an evaluation with nothing kept (the same point deserialized into another instance, whose
+/// reads make every part afresh), bit for bit (the summary outputs, made there from other
+/// stretches, to rounding); an FMU state set back into the tube, and a
+/// reset, give the values of the tube again (its thrust, its phase), and the steps after
+/// them those of the first pass.
+#[test]
+fn outputs_held_after_the_exit_are_those_of_a_fresh_evaluation_and_made_again_when_set_back() {
+    use shorad_launch::fmu::variables::{Access, VARIABLES};
+    let reals: Vec<u32> = (0..VARIABLES.len() as u32)
+        .filter(|&i| !matches!(VARIABLES[i as usize].access, Access::Integer(_)))
+        .collect();
+    let phase = [vr("missile.phase")];
+    let read = |c: fmi2Component| {
+        let mut v = vec![0.0; reals.len()];
+        assert_eq!(get_real(c, &reals, &mut v), fmi2OK);
+        let mut p = [0];
+        assert_eq!(get_integer(c, &phase, &mut p), fmi2OK);
+        (v.iter().map(|x| x.to_bits()).collect::<Vec<u64>>(), p[0])
+    };
+    let log = Log::new();
+    let (a, fresh) = (ready(&log, Some(1.0)), ready(&log, Some(1.0)));
+    let (h, tube, steps) = (1e-3, 20, 150);
+    let mut first = Vec::new();
+    let mut saved = None;
+    for k in 1..=steps {
+        assert_eq!(do_step(a, (k - 1) as f64 * h, h), fmi2OK);
+        let got = read(a);
+        // The same point, nothing kept: deserialized into the other instance.
+        let (status, s) = deserialize(fresh, &serialize(a));
+        assert_eq!(status, fmi2OK);
+        assert_eq!(set_state(fresh, s), fmi2OK);
+        assert_eq!(free_state(fresh, s), fmi2OK);
+        let other = read(fresh);
+        assert_eq!(other.1, got.1, "phase, t = {} s", k as f64 * h);
+        for (i, (x, y)) in got.0.iter().zip(&other.0).enumerate() {
+            let (x, y) = (f64::from_bits(*x), f64::from_bits(*y));
+            let var = &VARIABLES[reals[i] as usize];
+            // The summary outputs agree to rounding only, whichever points read them
+            // (tests/summary_reads.rs); every other value to the bit.
+            let close = match var.access {
+                Access::Summary(..) => (x - y).abs() <= 1e-9 * (1.0 + y.abs()),
+                _ => x.to_bits() == y.to_bits(),
+            };
+            assert!(
+                close,
+                "{} = {x} vs {y} afresh, t = {} s",
+                var.name,
+                k as f64 * h
+            );
+        }
+        if k == tube {
+            saved = Some(get_state(a));
+        }
+        first.push(got);
+    }
+    let value = |at: &(Vec<u64>, i32), name: &str| {
+        let i = reals.iter().position(|&v| v == vr(name)).expect(name);
+        f64::from_bits(at.0[i])
+    };
+    let (in_tube, left) = (&first[tube - 1], &first[steps - 1]);
+    // In the tube the missile accelerates and burns, and has not left; after the exit its
+    // rate is frozen, its mass is that at the exit, and the exit time is about 0.05 s.
+    assert_eq!(
+        (in_tube.1, left.1),
+        (1, 2),
+        "in the tube at {tube} ms, left at {steps} ms"
+    );
+    assert!(value(in_tube, "der(missile.v)") > 0.0 && value(left, "der(missile.v)") == 0.0);
+    assert!(value(in_tube, "missile.m") > value(left, "missile.m"));
+    assert!(value(in_tube, "missile.tExit") == 0.0);
+    assert!((value(left, "missile.tExit") - 0.05).abs() < 1e-3);
+    // Set back into the tube, then on past the exit again.
+    let saved = saved.expect("saved in the tube");
+    assert_eq!(set_state(a, saved), fmi2OK);
+    assert_eq!(read(a), first[tube - 1], "set back to {tube} ms");
+    for k in tube + 1..=steps {
+        assert_eq!(do_step(a, (k - 1) as f64 * h, h), fmi2OK);
+        assert_eq!(
+            read(a),
+            first[k - 1],
+            "after the set-back, t = {} s",
+            k as f64 * h
+        );
+    }
+    assert_eq!(free_state(a, saved), fmi2OK);
+    // A reset after the exit: the launch again from the start.
+    assert_eq!(reset(a), fmi2OK);
+    assert_eq!(setup(a, Some(1.0)), fmi2OK);
+    assert_eq!(enter_init(a), fmi2OK);
+    assert_eq!(exit_init(a), fmi2OK);
+    for k in 1..=tube {
+        assert_eq!(do_step(a, (k - 1) as f64 * h, h), fmi2OK);
+        assert_eq!(
+            read(a),
+            first[k - 1],
+            "after the reset, t = {} s",
+            k as f64 * h
+        );
+    }
+    free(a);
+    free(fresh);
+}
+
 /// No read returns fmi2OK with a value that is not finite, and a read is refused only for
 /// its own values: in Model Exchange a time set far past the time events the importer has
 /// not handled keeps the thrust law's piece of before, whose motor outputs there are not

@@ -132,7 +132,7 @@ fn jacobian_product(
     for vr in unknowns {
         let v = variable(*vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
         match v.access {
-            Access::Real(get) => getters.push(get),
+            Access::Real(get) | Access::Held(get) => getters.push(get),
             // A summary output depends on no state or input directly.
             Access::Summary(..) => getters.push(|_| 0.0),
             _ => return Err(format!("unknown {} ({vr}) is no Real output", v.name)),

@@ -255,7 +255,7 @@ impl fmi::Model for Launcher {
             .as_mut()
             .ok_or_else(|| "not initialized".to_string())?;
         let before = sim.phase();
-        self.point.clear();
+        self.point.moved();
         #[cfg(feature = "fault-injection")]
         faults::apply(sim);
         let stop = at_events == AtEvents::Stop;

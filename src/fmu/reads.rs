@@ -1,7 +1,8 @@
 //! The values of one communication point, made in parts, each part only when a Get asks for
 //! one of its variables and at most once a point: the state (interpolated on the last step's
-//! dense output), the outputs (one evaluation of the model there) and the summary outputs
-//! (brought up to the point). A Get of many variables finds the parts it needs, makes those
+//! dense output), the outputs (one evaluation of the model there; those that hold still once
+//! the missile has left the tube, made at the first read after the exit, are kept while steps
+//! go on) and the summary outputs (brought up to the point). A Get of many variables finds the parts it needs, makes those
 //! not yet made, and copies each value from one flat table by value reference; a Get of the
 //! same references as one of the last two (a master's call at every point) skips the checks
 //! (its plan).
@@ -10,7 +11,7 @@ use fmi::{FmiError, FmiResult};
 
 use super::variables::{Access, STATE_OF, VARIABLES};
 use super::Launcher;
-use crate::model::{Inputs, State};
+use crate::model::{Inputs, Outputs, Phase, State};
 use crate::simulation::watch::Summary;
 use crate::simulation::Simulator;
 use crate::solver::extrema::Figure;
@@ -20,19 +21,23 @@ const SETUP: u8 = 1;
 const STATE: u8 = 2;
 const OUTPUTS: u8 = 4;
 const SUMMARY: u8 = 8;
+/// The outputs that hold still once the missile has left ([`Access::Held`]), and the Int32
+/// outputs.
+const HELD: u8 = 16;
 
 const COUNT: usize = VARIABLES.len();
 
 /// Each variable's part, from the table (Int32 variables belong to none: a Float64 read
-/// refuses them; their values are made with the outputs, [`INTEGER_VRS`]).
+/// refuses them; their values are made with the held outputs, [`INTEGER_VRS`]).
 static PART: [u8; COUNT] = {
     let mut part = [0; COUNT];
     let mut i = 0;
     while i < COUNT {
         part[i] = match VARIABLES[i].access {
             Access::Param(..) | Access::Input(..) => SETUP,
-            Access::Real(_) if STATE_OF[i].is_some() => STATE,
+            Access::Real(_) | Access::Held(_) if STATE_OF[i].is_some() => STATE,
             Access::Real(_) => OUTPUTS,
+            Access::Held(_) => HELD,
             Access::Summary(..) => SUMMARY,
             Access::Integer(_) => 0,
         };
@@ -92,6 +97,7 @@ const fn members<const N: usize>(part: u8) -> [usize; N] {
 
 static SETUP_VRS: [usize; count(SETUP)] = members(SETUP);
 static OUTPUT_VRS: [usize; count(OUTPUTS)] = members(OUTPUTS);
+static HELD_VRS: [usize; count(HELD)] = members(HELD);
 
 /// How many Int32 variables the table has.
 const INTEGERS: usize = {
@@ -105,8 +111,8 @@ const INTEGERS: usize = {
     n
 };
 
-/// The value references of the Int32 variables (outputs, made with the outputs part and kept
-/// in the point's table as exact f64 values).
+/// The value references of the Int32 variables (outputs, made with the held outputs part and
+/// kept in the point's table as exact f64 values: the phase, 2 once the missile has left).
 static INTEGER_VRS: [usize; INTEGERS] = {
     let mut out = [0; INTEGERS];
     let (mut n, mut i) = (0, 0);
@@ -297,6 +303,9 @@ pub(super) struct Point {
     /// The parts made with a value that is not finite (checked once, where a part is made;
     /// a Float64 read of one of them checks its own values, and refuses them if one is).
     bad: u8,
+    /// The parts a step leaves made ([`Point::moved`]): the held outputs if they were made
+    /// after the exit, all finite; else none.
+    kept: u8,
     /// Every Float64 value of the parts made, by value reference (over the span the fast
     /// read indexes; those past the table stay 0).
     values: [f64; SPAN],
@@ -310,6 +319,7 @@ impl Default for Point {
         Self {
             made: 0,
             bad: 0,
+            kept: 0,
             values: [0.0; SPAN],
             plans: [Plan::EMPTY, Plan::EMPTY],
         }
@@ -317,9 +327,17 @@ impl Default for Point {
 }
 
 impl Point {
-    /// Forgets every part (the point moved, or something it depends on was set).
+    /// Forgets every part (something the point depends on was set).
     pub(super) fn clear(&mut self) {
         self.made = 0;
+        self.bad = 0;
+        self.kept = 0;
+    }
+
+    /// Forgets every part but the held outputs made after the exit (a step moved the point:
+    /// once the missile has left, no step moves them).
+    pub(super) fn moved(&mut self) {
+        self.made = self.kept;
         self.bad = 0;
     }
 }
@@ -407,7 +425,7 @@ impl Launcher {
         if !INTEGER_VRS.contains(&(vr as usize)) {
             return Err(format!("value reference {vr} is not an Int32"));
         }
-        self.make(OUTPUTS)?;
+        self.make(HELD)?;
         Ok(self.point.values[vr as usize] as i32)
     }
 
@@ -455,11 +473,12 @@ impl Launcher {
     }
 }
 
-/// Makes the parts `missing` (state, outputs, summary) of the point of `sim`, and marks
-/// those made with a value that is not finite.
+/// Makes the parts `missing` (state, outputs, held outputs, summary) of the point of `sim`,
+/// and marks those made with a value that is not finite. An evaluation of the model that
+/// makes the held outputs makes the others too if they are not made (once a point).
 #[inline(always)]
 fn make_from(sim: &mut Simulator, inputs: &Inputs, point: &mut Point, missing: u8) {
-    if missing & (STATE | OUTPUTS) != 0 {
+    if missing & (STATE | OUTPUTS | HELD) != 0 {
         let x = if point.made & STATE != 0 {
             State::from_fn(|i, _| point.values[STATE_VR[i]])
         } else {
@@ -472,22 +491,13 @@ fn make_from(sim: &mut Simulator, inputs: &Inputs, point: &mut Point, missing: u
             }
             x
         };
-        if missing & OUTPUTS != 0 {
-            let o = sim.outputs_with(&x, inputs);
-            let mut made = [0.0; OUTPUT_VRS.len()];
-            for (&i, v) in OUTPUT_VRS.iter().zip(&mut made) {
-                if let Access::Real(get) = VARIABLES[i].access {
-                    *v = get(&o);
-                    point.values[i] = *v;
-                }
-            }
-            if !fmi::all_finite(&made) {
-                point.bad |= OUTPUTS;
-            }
-            for &i in &INTEGER_VRS {
-                if let Access::Integer(get) = VARIABLES[i].access {
-                    point.values[i] = f64::from(get(&o));
-                }
+        if missing & (OUTPUTS | HELD) != 0 {
+            // Two calls of the evaluation, one where the held outputs are kept (whose values
+            // that call then need not make): each inlined with only what it writes.
+            if missing & HELD == 0 {
+                make_outputs(&sim.outputs_with(&x, inputs), point);
+            } else {
+                make_with_held(sim, &x, inputs, point);
             }
         }
     }
@@ -513,6 +523,56 @@ fn make_from(sim: &mut Simulator, inputs: &Inputs, point: &mut Point, missing: u
         }
     }
     point.made |= missing;
+}
+
+/// Makes the outputs (those that move) from the outputs `o`.
+#[inline(always)]
+fn make_outputs(o: &Outputs, point: &mut Point) {
+    let mut made = [0.0; OUTPUT_VRS.len()];
+    for (&i, v) in OUTPUT_VRS.iter().zip(&mut made) {
+        if let Access::Real(get) = VARIABLES[i].access {
+            *v = get(o);
+            point.values[i] = *v;
+        }
+    }
+    if !fmi::all_finite(&made) {
+        point.bad |= OUTPUTS;
+    }
+}
+
+/// Makes the held outputs, and the outputs if not made yet, from one evaluation at `x`
+/// (marked made).
+#[inline(never)]
+fn make_with_held(sim: &Simulator, x: &State, inputs: &Inputs, point: &mut Point) {
+    let o = sim.outputs_with(x, inputs);
+    if point.made & OUTPUTS == 0 {
+        make_outputs(&o, point);
+    }
+    make_held(&o, point, sim.phase() == Phase::Exited);
+    point.made |= OUTPUTS | HELD;
+}
+
+/// Makes the held outputs (and the Int32 outputs) from the outputs `o`; they are kept while
+/// steps go on if made `exited` (after the exit) and all finite.
+#[inline(always)]
+fn make_held(o: &Outputs, point: &mut Point, exited: bool) {
+    let mut made = [0.0; HELD_VRS.len()];
+    for (&i, v) in HELD_VRS.iter().zip(&mut made) {
+        if let Access::Held(get) = VARIABLES[i].access {
+            *v = get(o);
+            point.values[i] = *v;
+        }
+    }
+    let finite = fmi::all_finite(&made);
+    if !finite {
+        point.bad |= HELD;
+    }
+    for &i in &INTEGER_VRS {
+        if let Access::Integer(get) = VARIABLES[i].access {
+            point.values[i] = f64::from(get(o));
+        }
+    }
+    point.kept = if exited && finite { HELD } else { 0 };
 }
 
 /// The value reference of each state, in the order of the state vector.

@@ -16,10 +16,24 @@ pub enum Access {
     Param(fn(&Params) -> f64, fn(&mut Params, f64)),
     Input(fn(&Inputs) -> f64, fn(&mut Inputs, f64)),
     Real(fn(&Outputs) -> f64),
+    /// A Real output that holds still once the missile has left the tube (an exit or release
+    /// value, the motor frozen at the exit, a rate of a frozen state): after the exit, made
+    /// at the first read and kept while steps go on ([`held`]).
+    Held(fn(&Outputs) -> f64),
     /// A summary output [eq:summary-outputs]: a figure of a watched quantity's record, made
     /// only when one is read.
     Summary(W, Figure),
     Integer(fn(&Outputs) -> i32),
+}
+
+impl Access {
+    /// The getter of a Real output or local (of one that moves or one that is held).
+    pub const fn output(&self) -> Option<fn(&Outputs) -> f64> {
+        match *self {
+            Access::Real(get) | Access::Held(get) => Some(get),
+            _ => None,
+        }
+    }
 }
 
 pub type Variable = fmi::Variable<Access>;
@@ -118,7 +132,7 @@ const fn out(
         desc,
     )
 }
-/// A discrete output (changes at events only).
+/// A discrete output: an event value, set at the release or the exit and held after the exit.
 const fn event(
     name: &'static str,
     unit: &'static str,
@@ -129,7 +143,7 @@ const fn event(
         Causality::Output,
         Variability::Discrete,
         unit,
-        Access::Real(get),
+        Access::Held(get),
         name,
         desc,
     )
@@ -152,6 +166,14 @@ const fn watch(
         desc,
     )
     .on(&[])
+}
+/// `v`, a Real output or local that holds still once the missile has left the tube
+/// ([`Access::Held`]).
+const fn held(mut v: Variable) -> Variable {
+    if let Access::Real(get) = v.access {
+        v.access = Access::Held(get);
+    }
+    v
 }
 /// A continuous local.
 const fn local(
@@ -193,10 +215,10 @@ const OUTPUTS: &[Variable] = &[
     out("sight.alpha",  "rad/s2", |o| o.sight_alpha, "sight pitch acceleration").on(ALL).der("sight.w"),
     out("missile.x",    "m",      |o| o.missile_x,   "missile centre of mass along the tube from the hinge (held at its exit value after exit)").on(&["missile.x"]),
     out("missile.v",    "m/s",    |o| o.missile_v,   "missile velocity along the tube (held at the exit speed after exit)").on(&["missile.v"]),
-    out("missile.a",    "m/s2",   |o| o.missile_a,   "missile acceleration along the tube (held at its exit value after exit)").on(ALL),
-    out("missile.m",    "kg",     |o| o.missile_m,   "current missile mass"),
-    out("missile.J",    "kg.m2",  |o| o.missile_j,   "current missile transverse inertia"),
-    out("motor.thrust", "N",      |o| o.thrust,      "current booster thrust"),
+    held(out("missile.a",    "m/s2",   |o| o.missile_a,   "missile acceleration along the tube (held at its exit value after exit)").on(ALL)),
+    held(out("missile.m",    "kg",     |o| o.missile_m,   "current missile mass")),
+    held(out("missile.J",    "kg.m2",  |o| o.missile_j,   "current missile transverse inertia")),
+    held(out("motor.thrust", "N",      |o| o.thrust,      "current booster thrust")),
     out("legs.F1",      "N",      |o| o.leg_f1,      "ground reaction under the front leg, positive up, static load included").on(LEG1),
     out("legs.F2",      "N",      |o| o.leg_f2,      "ground reaction under the rear leg, positive up, static load included").on(LEG2),
     event("missile.tRelease", "s",     |o| o.release_time,   "time the missile left its stop (0 until then)"),
@@ -232,8 +254,8 @@ const OUTPUTS: &[Variable] = &[
     // Last, the Int32 output and the locals: the Real outputs are one block of value
     // references, which a read of all of them copies in one piece.
     row(Causality::Output, Variability::Discrete, "", Access::Integer(|o| o.phase as i32), "missile.phase", "0 held on the stop, 1 moving in the tube, 2 left the tube").range(0.0, 2.0),
-    local("der(missile.x)", "m/s",  |o| o.der_missile_x, "time derivative of the state missile.x (zero while held and after exit)").on(&["missile.v"]).der("missile.x"),
-    local("der(missile.v)", "m/s2", |o| o.der_missile_v, "time derivative of the state missile.v (zero while held and after exit)").on(ALL).der("missile.v"),
+    held(local("der(missile.x)", "m/s",  |o| o.der_missile_x, "time derivative of the state missile.x (zero while held and after exit)").on(&["missile.v"]).der("missile.x")),
+    held(local("der(missile.v)", "m/s2", |o| o.der_missile_v, "time derivative of the state missile.v (zero while held and after exit)").on(ALL).der("missile.v")),
 ];
 
 const fn parameter(p: &ParamSpec) -> Variable {

@@ -385,6 +385,7 @@ impl Model {
     /// The element forces, positive in tension: S₁ and S₂ of the front and rear legs, S₃ of
     /// the hinge (the elements of `configuration`, written out; the same in every phase, for
     /// both closed forms).
+    #[inline(always)]
     pub fn element_forces(&self, x: &State, inp: &Inputs) -> [f64; 3] {
         let p = &self.params;
         let (y, phi, phi_v) = (x[Y_P], x[PHI_P], x[PHI_V]);

@@ -171,7 +171,7 @@ impl Model {
 
     /// The outputs from the state, its accelerations, the legs' reactions and the motor
     /// (`trig` the sine and cosine of φ_p).
-    #[inline]
+    #[inline(always)]
     #[allow(clippy::too_many_arguments)] // the parts of an instant the outputs are made of
     fn assemble(
         &self,

@@ -174,6 +174,22 @@ pub fn deserialize(c: fmi2Component, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate)
     };
     (r, s)
 }
+pub fn get_state(c: fmi2Component) -> fmi2FMUstate {
+    let mut s: fmi2FMUstate = std::ptr::null_mut();
+    // SAFETY: c is live; s is a writable slot the FMU fills.
+    let status = unsafe { ffi::get_fmu_state::<L>(c, &mut s) };
+    assert_eq!(status, fmi2Status::fmi2OK);
+    s
+}
+pub fn set_state(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
+    // SAFETY: c is live; s came from this FMU and is not freed.
+    unsafe { ffi::set_fmu_state::<L>(c, s) }
+}
+pub fn get_integer(c: fmi2Component, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
+    assert_eq!(vrs.len(), out.len());
+    // SAFETY: c is live; both arrays hold vrs.len() elements.
+    unsafe { ffi::get_integer::<L>(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }
+}
 pub fn free_state(c: fmi2Component, mut s: fmi2FMUstate) -> fmi2Status {
     // SAFETY: c is live; s came from this FMU.
     unsafe { ffi::free_fmu_state::<L>(c, &mut s) }

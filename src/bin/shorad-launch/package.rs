@@ -142,7 +142,7 @@ fn parameter_sets() -> Vec<fmi::package::ParameterSet<'static>> {
 
 /// The figure of the default launch, run by the library (the FMU's documentation shows it).
 pub fn default_figure() -> Result<String, String> {
-    use shorad_launch::fmu::variables::{real_outputs, Access};
+    use shorad_launch::fmu::variables::real_outputs;
     use shorad_launch::model::Params;
     use shorad_launch::simulation::summary::Trajectory;
     use shorad_launch::simulation::Simulator;
@@ -150,10 +150,7 @@ pub fn default_figure() -> Result<String, String> {
     let p = Params::default();
     let mut sim = Simulator::new(p, 1e-10, 0.0).map_err(|e| e.to_string())?;
     let getters: Vec<_> = real_outputs()
-        .filter_map(|(_, v)| match v.access {
-            Access::Real(get) => Some((v.name, get)),
-            _ => None,
-        })
+        .filter_map(|(_, v)| v.access.output().map(|get| (v.name, get)))
         .collect();
     let mut names: Vec<String> = getters.iter().map(|(n, _)| n.to_string()).collect();
     names.push("missile.travelled".into());
