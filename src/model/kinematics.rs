@@ -20,7 +20,7 @@ pub const X_R: usize = 3;
 pub type Row = RowVector4<f64>;
 pub type Jacobian = Matrix2x4<f64>;
 
-/// 1/n! for n up to 18 (exact factorials: 18! < 2⁵³).
+/// 1/n! for n up to 17 (exact factorials: 18! < 2⁵³).
 const fn inverse_factorial(n: u32) -> f64 {
     let mut f = 1.0;
     let mut k = 2;
@@ -31,48 +31,47 @@ const fn inverse_factorial(n: u32) -> f64 {
     1.0 / f
 }
 
-/// The Taylor coefficients of sin x / x and cos x in z = x²: (−1)ᵏ/(2k+1)! and (−1)ᵏ/(2k)!.
-const SIN_TERMS: [f64; 9] = taylor(1);
-const COS_TERMS: [f64; 10] = taylor(0);
-
-const fn taylor<const N: usize>(first: u32) -> [f64; N] {
-    let mut c = [0.0; N];
+/// The Taylor coefficients of sin x / x in z = x²: (−1)ᵏ/(2k+1)!.
+const SIN_TERMS: [f64; 9] = {
+    let mut c = [0.0; 9];
     let mut k = 0;
-    while k < N {
+    while k < c.len() {
         let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
-        c[k] = sign * inverse_factorial(2 * k as u32 + first);
+        c[k] = sign * inverse_factorial(2 * k as u32 + 1);
         k += 1;
     }
     c
-}
+};
 
-/// (sin x, cos x): by their Taylor series to x¹⁷ and x¹⁸ for |x| ≤ 1/2 (the stand's pitch
-/// in any launch: the terms left out are below 2e-20 of the result there, so it is within an
-/// ulp or two of the library's), by the library beyond. The derivative after the exit takes
-/// the stand's pitch six times a step, where the library's general sincos costs about
-/// three times the series. Nearer zero fewer terms do: to x¹¹ and x¹² below 1/4, to x⁷
-/// and x⁶ below 1/64, each leaving out terms below 1e-17 of the result.
-#[inline]
+/// (sin x, cos x): the sine by its Taylor series to x¹⁷ for |x| ≤ 1/2 (the stand's pitch in
+/// any launch: the terms left out are below 2e-20 of the result there), the cosine as
+/// √(1 − sin² x) (positive there), each within an ulp or two of the library's; by the
+/// library beyond. The derivative after the exit takes the stand's pitch six times a step,
+/// where the library's general sincos costs about three times as much. Nearer zero fewer
+/// terms do: to x¹¹ below 1/4, to x⁷ below 1/64, each leaving out terms below 1e-17 of the
+/// result.
+#[inline(never)] // one copy for every caller (inlined, it tips the solver's inlining)
 pub fn sin_cos(x: f64) -> (f64, f64) {
     if x.abs() > 0.5 {
         return x.sin_cos();
     }
-    if x.abs() <= 1.0 / 64.0 {
-        series::<4, 4>(x)
+    let s = if x.abs() <= 1.0 / 64.0 {
+        sine::<4>(x)
     } else if x.abs() <= 0.25 {
-        series::<6, 7>(x)
+        sine::<6>(x)
     } else {
-        series::<{ SIN_TERMS.len() }, { COS_TERMS.len() }>(x)
-    }
+        sine::<{ SIN_TERMS.len() }>(x)
+    };
+    // cos x > 0 here: √(1 − sin² x), one rounding of 1 − s² (below 1e-16 of it) and one of
+    // the root, where the cosine's series takes as many terms as the sine's.
+    (s, (1.0 - s * s).sqrt())
 }
 
-/// (sin x, cos x) from the first S and C terms of their series.
+/// sin x from the first S terms of its series.
 #[inline(always)]
-fn series<const S: usize, const C: usize>(x: f64) -> (f64, f64) {
+fn sine<const S: usize>(x: f64) -> f64 {
     let z = x * x;
-    let s = SIN_TERMS[..S].iter().rev().fold(0.0, |acc, c| acc * z + c);
-    let c = COS_TERMS[..C].iter().rev().fold(0.0, |acc, c| acc * z + c);
-    (x * s, c)
+    x * SIN_TERMS[..S].iter().rev().fold(0.0, |acc, c| acc * z + c)
 }
 
 /// The row that selects generalized coordinate `i`.
