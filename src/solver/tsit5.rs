@@ -143,6 +143,19 @@ const BETA: f64 = 0.04;
 const ERR_OLD_START: f64 = 1e-4;
 const EXPO: f64 = 0.2 - BETA * 0.75;
 
+/// ln x in single precision, for the controller: a step size needs no more digits than
+/// that (the factor is clamped and scaled by SAFETY anyway), and logf and expf cost the
+/// library a third of log and exp. The memory's logarithm is always this one (also when
+/// set from a checkpoint), so a restored integration steps as the one it was saved from.
+fn ln_coarse(x: f64) -> f64 {
+    f64::from((x as f32).ln())
+}
+
+/// eˣ in single precision ([`ln_coarse`]).
+fn exp_coarse(x: f64) -> f64 {
+    f64::from((x as f32).exp())
+}
+
 /// The integrator's whole state, plain data: copying it copies the integration.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Tsit5<const N: usize> {
@@ -200,7 +213,7 @@ impl<const N: usize> Tsit5<N> {
             dense: [Self::at_rest(y); 2],
             cur: 0,
             err_old: ERR_OLD_START,
-            ln_err_old: ERR_OLD_START.ln(),
+            ln_err_old: ln_coarse(ERR_OLD_START),
             kept: None,
             keep_next: false,
             h_max: f64::INFINITY,
@@ -283,7 +296,7 @@ impl<const N: usize> Tsit5<N> {
 
     fn set_err_old(&mut self, err_old: f64) {
         self.err_old = err_old;
-        self.ln_err_old = err_old.ln();
+        self.ln_err_old = ln_coarse(err_old);
     }
 
     fn weight(&self, i: usize, a: f64, b: f64) -> f64 {
@@ -409,9 +422,10 @@ impl<const N: usize> Tsit5<N> {
                 continue;
             }
             if err <= 1.0 {
-                // err^EXPO / err_old^BETA, as one exponential (err = 0 gives 0, as powf).
-                let ln_err = err.ln();
-                let fac = (EXPO * ln_err - BETA * self.ln_err_old).exp() / SAFETY;
+                // err^EXPO / err_old^BETA, as one exponential (err = 0, or below what a
+                // single-precision number holds, gives 0, as powf).
+                let ln_err = ln_coarse(err);
+                let fac = exp_coarse(EXPO * ln_err - BETA * self.ln_err_old) / SAFETY;
                 let fac = fac.clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
                 let h_next = h / fac;
                 if err >= ERR_OLD_START {
@@ -426,7 +440,7 @@ impl<const N: usize> Tsit5<N> {
                 self.stats.accepted += 1;
                 return Ok(());
             }
-            let fac = ((EXPO * err.ln()).exp() / SAFETY).min(1.0 / FAC_MIN);
+            let fac = (exp_coarse(EXPO * ln_coarse(err)) / SAFETY).min(1.0 / FAC_MIN);
             self.h = h / fac;
             self.stats.rejected += 1;
         }
