@@ -267,6 +267,15 @@ impl Plan {
     /// `out` (as many as both have: the layer gives one value a reference).
     #[inline(always)]
     fn copy(&self, table: &[f64; SPAN], out: &mut [f64]) {
+        // One run (every Real output in table order, say): one block.
+        if self.nruns == 1 {
+            let (vr, _, n) = self.runs[0];
+            let (vr, n) = (vr as usize, n as usize);
+            if let (Some(from), true) = (table.get(vr..vr + n), out.len() == n) {
+                out.copy_from_slice(from);
+                return;
+            }
+        }
         if self.nruns == 0 || out.len() != self.len {
             for (out, vr) in out.iter_mut().zip(&self.vrs[..self.len]) {
                 *out = table[*vr as usize & (SPAN - 1)];
