@@ -1,11 +1,11 @@
 //! The values of one communication point, made in parts, each part only when a Get asks for
 //! one of its variables and at most once a point: the state (interpolated on the last step's
 //! dense output), the outputs (one evaluation of the model there; those that hold still once
-//! the missile has left the tube, made at the first read after the exit, are kept while steps
-//! go on) and the summary outputs (brought up to the point). A Get of many variables finds the parts it needs, makes those
-//! not yet made, and copies each value from one flat table by value reference; a Get of the
-//! same references as one of the last two (a master's call at every point) skips the checks
-//! (its plan).
+//! the missile has left the tube, made at the first read after the exit, are kept while
+//! steps go on) and the summary outputs (brought up to the point). A Get of many variables
+//! finds the parts it needs, makes those not yet made, and copies each value from one flat
+//! table by value reference; a Get of the same references as one of the last two (a
+//! master's call at every point) skips the checks (its plan).
 
 use fmi::{FmiError, FmiResult};
 
@@ -537,16 +537,23 @@ fn make_from(sim: &mut Simulator, inputs: &Inputs, point: &mut Point, missing: u
 /// Makes the outputs (those that move) from the outputs `o`.
 #[inline(always)]
 fn make_outputs(o: &Outputs, point: &mut Point) {
-    let mut made = [0.0; OUTPUT_VRS.len()];
-    for (&i, v) in OUTPUT_VRS.iter().zip(&mut made) {
-        if let Access::Real(get) = VARIABLES[i].access {
+    if !fill(&OUTPUT_VRS, o, point) {
+        point.bad |= OUTPUTS;
+    }
+}
+
+/// The values of the Real outputs `vrs` from the outputs `o`, into the point's table;
+/// whether all are finite.
+#[inline(always)]
+fn fill<const N: usize>(vrs: &[usize; N], o: &Outputs, point: &mut Point) -> bool {
+    let mut made = [0.0; N];
+    for (&i, v) in vrs.iter().zip(&mut made) {
+        if let Some(get) = VARIABLES[i].access.output() {
             *v = get(o);
             point.values[i] = *v;
         }
     }
-    if !fmi::all_finite(&made) {
-        point.bad |= OUTPUTS;
-    }
+    fmi::all_finite(&made)
 }
 
 /// Makes the held outputs, and the outputs if not made yet, from one evaluation at `x`
@@ -565,14 +572,7 @@ fn make_with_held(sim: &Simulator, x: &State, inputs: &Inputs, point: &mut Point
 /// steps go on if made `exited` (after the exit) and all finite.
 #[inline(always)]
 fn make_held(o: &Outputs, point: &mut Point, exited: bool) {
-    let mut made = [0.0; HELD_VRS.len()];
-    for (&i, v) in HELD_VRS.iter().zip(&mut made) {
-        if let Access::Held(get) = VARIABLES[i].access {
-            *v = get(o);
-            point.values[i] = *v;
-        }
-    }
-    let finite = fmi::all_finite(&made);
+    let finite = fill(&HELD_VRS, o, point);
     if !finite {
         point.bad |= HELD;
     }

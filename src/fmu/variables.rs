@@ -170,8 +170,9 @@ const fn watch(
 /// `v`, a Real output or local that holds still once the missile has left the tube
 /// ([`Access::Held`]).
 const fn held(mut v: Variable) -> Variable {
-    if let Access::Real(get) = v.access {
-        v.access = Access::Held(get);
+    match v.access {
+        Access::Real(get) => v.access = Access::Held(get),
+        _ => panic!("held(...) marks a Real output or local"),
     }
     v
 }

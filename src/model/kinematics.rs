@@ -20,7 +20,7 @@ pub const X_R: usize = 3;
 pub type Row = RowVector4<f64>;
 pub type Jacobian = Matrix2x4<f64>;
 
-/// 1/n! for n up to 17 (exact factorials: 18! < 2⁵³).
+/// 1/n! for n up to 17 (exact factorials: 17! < 2⁵³).
 const fn inverse_factorial(n: u32) -> f64 {
     let mut f = 1.0;
     let mut k = 2;
