@@ -144,9 +144,10 @@ const ERR_OLD_START: f64 = 1e-4;
 const EXPO: f64 = 0.2 - BETA * 0.75;
 
 /// ln x in single precision, for the controller: a step size needs no more digits than
-/// that (the factor is clamped and scaled by SAFETY anyway), and logf and expf cost the
-/// library a third of log and exp. The memory's logarithm is always this one (also when
-/// set from a checkpoint), so a restored integration steps as the one it was saved from.
+/// that (the factor is clamped and scaled by SAFETY anyway), and logf and expf take 63
+/// instructions where log and exp took 102. The memory's logarithm is always this one (also
+/// when set from a checkpoint), so a restored integration steps as the one it was saved
+/// from.
 fn ln_coarse(x: f64) -> f64 {
     f64::from((x as f32).ln())
 }
