@@ -131,10 +131,10 @@ fn jacobian_product(
     let mut getters = Vec::with_capacity(unknowns.len());
     for vr in unknowns {
         let v = variable(*vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
-        match v.access {
-            Access::Real(get) | Access::Held(get) => getters.push(get),
+        match (v.access.output(), v.access) {
+            (Some(get), _) => getters.push(get),
             // A summary output depends on no state or input directly.
-            Access::Summary(..) => getters.push(|_| 0.0),
+            (None, Access::Summary(..)) => getters.push(|_| 0.0),
             _ => return Err(format!("unknown {} ({vr}) is no Real output", v.name)),
         }
     }
