@@ -17,6 +17,7 @@
 use shorad_launch::model::{Inputs, Instant, Model, Params, Phase, Piece, State, STATES};
 use shorad_launch::model::{Transition, STATE_SCALES};
 use shorad_launch::simulation::Simulator;
+use shorad_launch::solver::controller::{BETA, ERR_OLD_START, FAC_MAX, FAC_MIN, SAFETY};
 use shorad_launch::solver::{OdeSystem, Tolerances, Tsit5};
 
 const T_END: f64 = 3.0;
@@ -280,12 +281,6 @@ struct Verner {
     dense_evals: u64,
     steps: u64,
 }
-
-const SAFETY: f64 = 0.9;
-const FAC_MIN: f64 = 0.2;
-const FAC_MAX: f64 = 10.0;
-const BETA: f64 = 0.04;
-const ERR_OLD_START: f64 = 1e-4;
 
 impl Verner {
     fn new(tol: Tolerances, h_max: f64) -> Self {

@@ -9,7 +9,7 @@ mod tsit5;
 
 pub use dense::{DenseStep, StepView};
 pub use events::{find_root, Direction, Outcome};
-pub use tsit5::{StepRecord, Tsit5};
+pub use tsit5::{controller, StepRecord, Tsit5};
 
 /// The most rejections of one step before the solver gives up. Each rejection shrinks the
 /// step by at least 5 % (and a non-finite trial by 90 %), so the underflow bound is met

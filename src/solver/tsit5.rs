@@ -134,13 +134,18 @@ fn coefficients<const N: usize>(
     ]
 }
 
-// PI controller (Hairer's defaults).
-const SAFETY: f64 = 0.9;
-const FAC_MIN: f64 = 0.2;
-const FAC_MAX: f64 = 10.0;
-const BETA: f64 = 0.04;
-/// The controller's memory after a restart, and its floor.
-const ERR_OLD_START: f64 = 1e-4;
+/// The PI step-size controller's constants (Hairer's defaults), public so that a trial of
+/// another pair steps under the same controller (`examples/pair_trial.rs`).
+pub mod controller {
+    pub const SAFETY: f64 = 0.9;
+    pub const FAC_MIN: f64 = 0.2;
+    pub const FAC_MAX: f64 = 10.0;
+    pub const BETA: f64 = 0.04;
+    /// The controller's memory after a restart, and its floor.
+    pub const ERR_OLD_START: f64 = 1e-4;
+}
+use controller::{BETA, ERR_OLD_START, FAC_MAX, FAC_MIN, SAFETY};
+/// The error's exponent for a pair whose error estimate is of order 5.
 const EXPO: f64 = 0.2 - BETA * 0.75;
 
 /// ln x in single precision, for the controller: a step size needs no more digits than
