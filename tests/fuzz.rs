@@ -192,6 +192,12 @@ fn is_real(v: &Variable) -> bool {
     !matches!(v.access, Access::Integer(_))
 }
 
+/// Whether `v` is made from the model at a point: a Real output or local (moving or held),
+/// or a summary output.
+fn is_computed(v: &Variable) -> bool {
+    v.access.output().is_some() || matches!(v.access, Access::Summary(..))
+}
+
 fn input_index(v: &Variable) -> Option<usize> {
     ["ground.y1", "ground.y2", "ground.v1", "ground.v2"]
         .iter()
@@ -548,7 +554,7 @@ impl Fuzz<'_> {
                             var(*v).is_some_and(|v| {
                                 is_real(v)
                                     && (sh.initialized
-                                        || !matches!(v.access, Access::Real(_) | Access::Held(_) | Access::Summary(..))
+                                        || !is_computed(v)
                                         || sh.relations_hold())
                             })
                         });
@@ -559,7 +565,7 @@ impl Fuzz<'_> {
                         for (vr, v) in vrs.iter().zip(&reals) {
                             let var = var(*vr).expect("checked by the status");
                             let computed =
-                                matches!(var.access, Access::Real(_) | Access::Held(_) | Access::Summary(..)) && !is_state(var);
+                                is_computed(var) && !is_state(var);
                             if !computed || sh.tame() {
                                 self.finite(var.name, &[*v]);
                             } else {
@@ -570,7 +576,7 @@ impl Fuzz<'_> {
                     // A computed output that is not finite (a wild state, or a time far past an
                     // unhandled time event in Model Exchange) is discarded, never returned.
                     let computed = vrs.iter().any(|v| {
-                        var(*v).is_some_and(|v| matches!(v.access, Access::Real(_) | Access::Held(_) | Access::Summary(..)) && !is_state(v))
+                        var(*v).is_some_and(|v| is_computed(v) && !is_state(v))
                     });
                     let e = if ok && computed && sh.initialized {
                         Expect::Numeric(fmi2OK, fmi2Discard)
@@ -810,7 +816,7 @@ impl Fuzz<'_> {
                         var(*vr).is_some_and(|v| is_state(v) || input_index(v).is_some())
                     };
                     let unknown_ok =
-                        |vr: &u32| var(*vr).is_some_and(|v| matches!(v.access, Access::Real(_) | Access::Held(_) | Access::Summary(..)));
+                        |vr: &u32| var(*vr).is_some_and(is_computed);
                     let args_ok = null_ok
                         && knowns.iter().all(known_ok)
                         && vrs.iter().all(unknown_ok)
